@@ -1,0 +1,109 @@
+cmake_minimum_required(VERSION 3.25)
+project(Breach VERSION 0.1.0 LANGUAGES CXX)
+
+# ---------------------------------------------------------------------------
+# Options
+# ---------------------------------------------------------------------------
+set(BREACH_CUDA "AUTO" CACHE STRING "Build the CUDA backend: AUTO (when nvcc is found), ON, OFF")
+set_property(CACHE BREACH_CUDA PROPERTY STRINGS AUTO ON OFF)
+option(BREACH_TESTS "Build the GoogleTest suites" ON)
+option(BREACH_BENCHMARKS "Build the Google Benchmark cases" ON)
+option(BREACH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(BREACH_HAVE_CUDA OFF)
+if(BREACH_CUDA STREQUAL "ON" OR BREACH_CUDA STREQUAL "AUTO")
+  include(CheckLanguage)
+  if(NOT CMAKE_CUDA_COMPILER AND EXISTS /usr/local/cuda/bin/nvcc)
+    set(CMAKE_CUDA_COMPILER /usr/local/cuda/bin/nvcc)
+  endif()
+  check_language(CUDA)
+  if(CMAKE_CUDA_COMPILER)
+    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      set(CMAKE_CUDA_ARCHITECTURES 90)
+    endif()
+    set(CMAKE_CUDA_STANDARD 20)
+    set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+    enable_language(CUDA)
+    set(BREACH_HAVE_CUDA ON)
+  elseif(BREACH_CUDA STREQUAL "ON")
+    message(FATAL_ERROR "BREACH_CUDA=ON but no CUDA compiler (nvcc) was found")
+  endif()
+endif()
+message(STATUS "Breach: CUDA backend ${BREACH_HAVE_CUDA}")
+
+# ---------------------------------------------------------------------------
+# Dependencies (all from Debian 12 packages; see README.md)
+# ---------------------------------------------------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(BREACH_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(BREACH_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+if(BREACH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(BREACH_WARNINGS -Wall -Wextra -Wno-unknown-pragmas)
+
+# ---------------------------------------------------------------------------
+# Libraries, by floor (DESIGN.md "Floors")
+# ---------------------------------------------------------------------------
+# Host-only sources: every .cpp under the listed folders. CUDA sources (*.cu) join
+# breach_core only when the CUDA backend is built.
+file(GLOB_RECURSE BREACH_CORE_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/core/*.cpp
+  ${PROJECT_SOURCE_DIR}/boundaries/*.cpp
+  ${PROJECT_SOURCE_DIR}/rheology/*.cpp
+  ${PROJECT_SOURCE_DIR}/validation/*.cpp)
+list(FILTER BREACH_CORE_SOURCES EXCLUDE REGEX ".*/core/app/main\\.cpp$")
+
+add_library(breach_core STATIC ${BREACH_CORE_SOURCES})
+target_include_directories(breach_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(breach_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${BREACH_WARNINGS}>)
+target_compile_definitions(breach_core PUBLIC BREACH_VERSION="${PROJECT_VERSION}"
+  BREACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(breach_core PUBLIC
+  Eigen3::Eigen CGAL::CGAL tomlplusplus::tomlplusplus fmt::fmt OpenMP::OpenMP_CXX
+  ${HDF5_C_LIBRARIES})
+target_include_directories(breach_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
+
+if(BREACH_HAVE_CUDA)
+  file(GLOB_RECURSE BREACH_CUDA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cu)
+  add_library(breach_cuda STATIC ${BREACH_CUDA_SOURCES})
+  target_include_directories(breach_cuda PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(breach_cuda PRIVATE
+    $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda --expt-relaxed-constexpr -lineinfo>)
+  set_target_properties(breach_cuda PROPERTIES CUDA_SEPARABLE_COMPILATION OFF)
+  target_compile_definitions(breach_cuda PUBLIC BREACH_WITH_CUDA=1)
+  target_link_libraries(breach_core PUBLIC breach_cuda)
+endif()
+
+add_executable(breach core/app/main.cpp)
+target_link_libraries(breach PRIVATE breach_core CLI11::CLI11)
+target_compile_options(breach PRIVATE ${BREACH_WARNINGS})
+
+# ---------------------------------------------------------------------------
+# Tests and benchmarks
+# ---------------------------------------------------------------------------
+if(BREACH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,81 @@
+// Breach: host/device qualifiers and the small vector types every formula uses.
+//
+// Every formula in Breach is written once, as an inline function marked BREACH_HD, and is
+// called from the CPU (OpenMP) and the CUDA launchers alike (DESIGN.md, "One formula, one
+// place"). Nothing in this header depends on CUDA being present.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#if defined(__CUDACC__)
+#define BREACH_HD __host__ __device__ __forceinline__
+#define BREACH_DEVICE_CODE 1
+#else
+#define BREACH_HD inline
+#endif
+
+namespace breach {
+
+// Working precision of particle fields. Single precision on both backends, so that CPU
+// and GPU runs of one scene compute the same arithmetic (agreement tests depend on it).
+using real = float;
+
+struct Vec3 {
+  real x, y, z;
+};
+
+// 16-byte aligned quadruple: one aligned load on the GPU brings a position with its
+// particle code, or a velocity with its density.
+struct alignas(16) Real4 {
+  real x, y, z, w;
+};
+
+BREACH_HD Vec3 make_vec3(real x, real y, real z) { return Vec3{x, y, z}; }
+BREACH_HD Vec3 xyz(const Real4& a) { return Vec3{a.x, a.y, a.z}; }
+BREACH_HD Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+BREACH_HD Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+BREACH_HD Vec3 operator-(Vec3 a) { return {-a.x, -a.y, -a.z}; }
+BREACH_HD Vec3 operator*(real s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
+BREACH_HD Vec3 operator*(Vec3 a, real s) { return {s * a.x, s * a.y, s * a.z}; }
+BREACH_HD Vec3& operator+=(Vec3& a, Vec3 b) {
+  a.x += b.x; a.y += b.y; a.z += b.z;
+  return a;
+}
+BREACH_HD Vec3& operator-=(Vec3& a, Vec3 b) {
+  a.x -= b.x; a.y -= b.y; a.z -= b.z;
+  return a;
+}
+BREACH_HD real dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+BREACH_HD real norm2(Vec3 a) { return dot(a, a); }
+
+BREACH_HD real rmax(real a, real b) { return a > b ? a : b; }
+BREACH_HD real rmin(real a, real b) { return a < b ? a : b; }
+
+// Particle codes, stored bit-exactly in the w component of the position.
+//   kFluid               an ordinary fluid particle
+//   kFixedWall           a wall particle that never moves
+//   kBodyBase + b        a particle of body b, whose motion the scene imposes
+//   kOut                 a particle that left the domain: frozen, excluded, counted
+using code_t = std::int32_t;
+inline constexpr code_t kFluid = 0;
+inline constexpr code_t kFixedWall = 1;
+inline constexpr code_t kBodyBase = 2;
+inline constexpr code_t kOut = -1;
+
+BREACH_HD bool is_fluid(code_t c) { return c == kFluid; }
+BREACH_HD bool is_boundary(code_t c) { return c >= kFixedWall; }
+BREACH_HD bool is_body(code_t c) { return c >= kBodyBase; }
+
+BREACH_HD code_t code_of(const Real4& p) {
+  union { real f; code_t i; } u;
+  u.f = p.w;
+  return u.i;
+}
+BREACH_HD real code_as_real(code_t c) {
+  union { real f; code_t i; } u;
+  u.i = c;
+  return u.f;
+}
+
+}  // namespace breach

@@ -1,0 +1,174 @@
+// Breach: the checked, in-memory form of a scene file (cases/README.md is the key
+// reference). Everything is SI. The reader (scene_reader.h) fills it from TOML and checks
+// it; the geometry builder (geometry.h) turns it into particles; the solver reads only this.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace breach {
+
+using Vec3d = std::array<double, 3>;
+
+// A scene error names the file, the line, the key and what was expected. `breach` exits
+// with code 2 on it, before any output directory is created.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(std::string file, int line, std::string key, std::string what)
+      : std::runtime_error(format(file, line, key, what)),
+        file_(std::move(file)), line_(line), key_(std::move(key)) {}
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  static std::string format(const std::string& f, int l, const std::string& k, const std::string& w) {
+    std::string s = f;
+    if (l > 0) s += ":" + std::to_string(l);
+    s += ": ";
+    if (!k.empty()) s += "key '" + k + "': ";
+    return s + w;
+  }
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+enum class KernelKind { wendland, cubic };
+enum class ViscosityKind { artificial, laminar, laminar_sps };
+enum class DensityDiffusionKind { none, molteni, fourtakas, fourtakas_full };
+enum class IntegratorKind { verlet, symplectic };
+enum class InitialDensity { hydrostatic, uniform };
+enum class ShapeKind { box, mesh };
+enum class ProbeKind { front, height, pressure };
+
+struct DomainSpec {
+  int dim = 3;                           // 2 (x-z plane, y = 0) or 3
+  Vec3d min{0, 0, 0}, max{1, 1, 1};      // m; particles leaving it are counted as out
+  std::array<bool, 3> periodic{false, false, false};
+};
+
+// A shape: an axis-aligned box or a closed triangle mesh (STL or OFF).
+struct Shape {
+  ShapeKind kind = ShapeKind::box;
+  Vec3d min{0, 0, 0}, max{0, 0, 0};      // box corners, m
+  std::string mesh_file;                  // mesh path, resolved against the scene's folder
+  Vec3d mesh_offset{0, 0, 0};             // translation applied to the mesh, m
+  double mesh_scale = 1.0;                // scale applied to the mesh before the offset
+};
+
+struct FluidBlock {
+  Shape shape;                            // lattice nodes inside the shape become fluid
+  std::string material = "fluid";
+};
+
+// Wall particles: `layers` lattice layers on and behind the shape's surface.
+//  side = outside: the first layer on the surface, the others outward (a tank around fluid)
+//  side = inside : the first layer on the surface, the others inward (a solid obstacle)
+//  side = solid  : every lattice node inside the shape (a plate, a gate)
+// `open_faces` (boxes only) lists faces left without particles, e.g. {"+z"} for an open top.
+struct WallBlock {
+  Shape shape;
+  int layers = 2;
+  std::string side = "outside";
+  std::vector<std::string> open_faces;
+  std::string body;                       // empty: fixed wall; else the name of a [[body]]
+};
+
+// Imposed motion: piecewise-constant velocity, segment k active for start <= t < stop.
+struct MotionSegment {
+  double start = 0, stop = 1e30;          // s
+  Vec3d velocity{0, 0, 0};                // m/s
+};
+
+struct BodySpec {
+  std::string name;
+  std::vector<MotionSegment> motion;
+};
+
+struct MaterialSpec {
+  std::string name = "fluid";
+  double density = 1000.0;                // rho0, kg/m^3
+  double viscosity = 1.0e-3;              // dynamic viscosity mu, Pa s (laminar term uses mu/rho0)
+  std::string rheology = "newtonian";    // only "newtonian" until the rheology issue lands
+};
+
+struct PhysicsSpec {
+  KernelKind kernel = KernelKind::wendland;
+  double coefh = 1.0;                     // h = coefh * sqrt(dim) * dp
+  std::optional<double> hdp;              // alternatively h = hdp * dp
+  Vec3d gravity{0, 0, -9.81};             // m/s^2
+  double coefsound = 20.0;                // c0 = coefsound * sqrt(g H_swl), unless speed_of_sound
+  std::optional<double> speed_of_sound;   // m/s
+  std::optional<double> still_water_height;  // H_swl, m; default: from the highest fluid particle
+  double gamma = 7.0;                     // Tait exponent
+  ViscosityKind viscosity = ViscosityKind::artificial;
+  double artificial_alpha = 0.01;         // alpha of the artificial viscosity
+  double viscosity_bound_factor = 1.0;    // alpha multiplier for fluid-boundary pairs
+  DensityDiffusionKind density_diffusion = DensityDiffusionKind::none;
+  double density_diffusion_delta = 0.1;
+  IntegratorKind integrator = IntegratorKind::symplectic;
+  int verlet_steps = 40;
+  double cfl = 0.2;
+  std::string boundary = "dbc";
+  InitialDensity initial_density = InitialDensity::hydrostatic;
+};
+
+struct RunSpec {
+  double dp = 0.01;                       // particle spacing, m
+  double t_end = 1.0;                     // s
+  std::optional<double> dt_fixed;         // s; overrides the variable step
+  double coef_dt_min = 0.05;              // dt_min = coef_dt_min * h / c0
+  std::optional<long> max_steps;          // stop after this many steps
+  std::string backend = "auto";          // auto | cpu | cuda
+};
+
+struct OutputSpec {
+  double snapshot_interval = 0.05;        // s; 0 disables snapshots
+  double probe_interval = 0.005;          // s
+  double progress_interval = 2.0;         // wall seconds between progress lines
+};
+
+struct ProbeSpec {
+  ProbeKind kind = ProbeKind::front;
+  std::string name;
+  Vec3d start{0, 0, 0}, end{0, 0, 0};     // line probes (front, height), m
+  Vec3d point{0, 0, 0};                   // pressure probe, m
+  double spacing = 0;                     // m between samples; 0 = dp/2
+  double threshold = 0;                   // kernel-sum threshold; 0 = 0.5 (3D) / 0.4 (2D)
+};
+
+struct Scene {
+  std::string file;                       // path it was read from
+  std::string directory;                  // folder holding it (mesh paths are relative to it)
+  std::string name;
+  std::string description;
+  DomainSpec domain;
+  RunSpec run;
+  PhysicsSpec physics;
+  std::vector<MaterialSpec> materials;
+  std::vector<FluidBlock> fluids;
+  std::vector<WallBlock> walls;
+  std::vector<BodySpec> bodies;
+  OutputSpec output;
+  std::vector<ProbeSpec> probes;
+  std::string effective_toml;             // the scene after --set overrides, as TOML
+
+  const MaterialSpec& material(const std::string& n) const {
+    for (const auto& m : materials)
+      if (m.name == n) return m;
+    throw std::runtime_error("no material named '" + n + "'");
+  }
+};
+
+// Names used in scene files and in the run log; one place for both directions.
+const char* to_string(KernelKind);
+const char* to_string(ViscosityKind);
+const char* to_string(DensityDiffusionKind);
+const char* to_string(IntegratorKind);
+const char* to_string(ProbeKind);
+
+}  // namespace breach
