@@ -48,6 +48,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 if(BREACH_TESTS)
   find_package(GTest REQUIRED)
@@ -81,7 +82,7 @@ target_compile_options(breach_core PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${BREACH_WA
 target_compile_definitions(breach_core PUBLIC BREACH_VERSION="${PROJECT_VERSION}"
   BREACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(breach_core PUBLIC
-  Eigen3::Eigen CGAL::CGAL tomlplusplus::tomlplusplus fmt::fmt OpenMP::OpenMP_CXX
+  Eigen3::Eigen CGAL::CGAL tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   ${HDF5_C_LIBRARIES})
 target_include_directories(breach_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
 

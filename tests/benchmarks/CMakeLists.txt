@@ -1,0 +1,5 @@
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(bench_srcs)
+  add_executable(breach_benchmarks ${bench_srcs})
+  target_link_libraries(breach_benchmarks PRIVATE breach_core benchmark::benchmark benchmark::benchmark_main)
+endif()
