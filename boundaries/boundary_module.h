@@ -1,0 +1,55 @@
+// Breach: the interface every boundary module implements (DESIGN.md "Boundary modules";
+// STYLE.md practice 8). It is deliberately narrow:
+//   - the fields the module owns (their bytes per boundary particle, for the memory report),
+//   - prepare(): called before every interaction pass, to fill boundary values from the
+//     fluid (mDBC: extrapolation from ghost nodes; Marrone: ghost values). DBC needs none.
+//   - the pair rule: plain data telling the fused pass how boundary neighbours enter.
+// Core loops never branch on the module type; adding a module is one folder plus one line
+// in boundaries/registry.cpp.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/exec/hd.h"
+#include "core/neighbours/cell_grid.h"
+
+namespace breach {
+
+// How boundary particles enter the fluid's neighbour pass (BREACH_HD-copyable data).
+struct BoundaryPairRule {
+  // Density diffusion of a fluid particle that has a boundary neighbour: DBC cancels it
+  // (DualSPHysics' rule for modes molteni and fourtakas, PHYSICS.md 4), mDBC keeps it.
+  bool ddt_off_near_boundary = true;
+  // Boundary particles integrate continuity over their fluid neighbours (DBC).
+  bool boundary_continuity = true;
+};
+
+// What a module sees in prepare(): the sorted particle arrays of the backend in use.
+struct PrepareContext {
+  const char* backend;      // "cpu" or "cuda": the memory space of the pointers below
+  std::size_t n;
+  GridView grid;
+  const Real4* position;    // w = particle code
+  Real4* velocity_density;  // boundary values may be overwritten
+  double time;
+};
+
+class BoundaryModule {
+ public:
+  virtual ~BoundaryModule() = default;
+  virtual std::string name() const = 0;
+  virtual std::string reference() const = 0;
+  virtual BoundaryPairRule pair_rule() const = 0;
+  virtual std::size_t bytes_per_boundary_particle() const { return 0; }
+  virtual void prepare(const PrepareContext&) {}
+};
+
+// Registry (boundaries/registry.cpp): scene name -> module. Throws std::invalid_argument
+// naming the available modules when the name is unknown.
+std::unique_ptr<BoundaryModule> make_boundary_module(const std::string& name);
+std::vector<std::string> boundary_module_names();
+
+}  // namespace breach

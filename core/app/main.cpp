@@ -1,0 +1,84 @@
+// Breach: the command line.
+//   breach run SCENE [--out DIR] [--backend auto|cpu|cuda] [--set K=V]...
+//   breach check SCENE [--set K=V]...
+//   breach --version
+// Exit codes: 0 success, 1 run failure (numerical blow-up, I/O), 2 bad input (scene error).
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/scene/scene_reader.h"
+#include "core/solver/engine_base.h"
+#include "core/solver/run.h"
+#include "validation/probes.h"
+
+namespace {
+
+int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
+  const breach::Scene scene = breach::read_scene(path, sets);
+  const breach::SceneReport r = breach::check_scene(scene);
+  const std::size_t n = r.n_fluid + r.n_wall + r.n_body;
+  fmt::print("scene {} ({}): OK\n", scene.name, scene.file);
+  fmt::print("  particles: {} total = {} fluid + {} wall + {} body\n", n, r.n_fluid, r.n_wall, r.n_body);
+  fmt::print("  dim {}, dp = {} m, h = {:.5g} m, c0 = {:.4g} m/s, initial dt ~ {:.3g} s\n", scene.domain.dim,
+             scene.run.dp, r.h, r.c0, r.dt_estimate);
+  std::string eff;
+  for (const auto& e : r.effects) eff += (eff.empty() ? "" : ", ") + e;
+  fmt::print("  active effects: {}\n", eff);
+  fmt::print("  memory: {} bytes per particle, {:.1f} MiB for the particle fields\n", r.bytes_per_particle,
+             double(r.bytes_per_particle) * n / (1024.0 * 1024.0));
+  fmt::print("  probes: {}, snapshot every {} s, t_end = {} s\n", scene.probes.size(), scene.output.snapshot_interval,
+             scene.run.t_end);
+  return 0;
+}
+
+int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::string out,
+            const std::string& backend) {
+  const breach::Scene scene = breach::read_scene(path, sets);
+  if (out.empty()) out = "runs/" + scene.name;
+  breach::RunOptions opt;
+  opt.out_dir = out;
+  opt.backend = backend;
+  const breach::RunResult r = breach::run_scene(scene, opt, breach::validation::scene_probes());
+  if (!r.completed) return 1;
+  fmt::print("{}\n", (std::filesystem::path(out) / "summary.json").string());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Breach: SPH for viscoplastic dam breaks (CPU and CUDA)", "breach"};
+  app.set_version_flag("--version", std::string("Breach ") + BREACH_VERSION);
+  app.require_subcommand(1);
+
+  std::string scene, out, backend = "";
+  std::vector<std::string> sets;
+
+  auto* run = app.add_subcommand("run", "Run a scene to its end time");
+  run->add_option("scene", scene, "Scene file (TOML)")->required();
+  run->add_option("--out", out, "Output directory (default runs/<scene name>)");
+  run->add_option("--backend", backend, "auto | cpu | cuda (default: the scene's run.backend)")
+      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  run->add_option("--set", sets, "Override a scene key, e.g. --set run.dp=0.005 (repeatable)");
+
+  auto* check = app.add_subcommand("check", "Check a scene and report particle counts, effects and memory");
+  check->add_option("scene", scene, "Scene file (TOML)")->required();
+  check->add_option("--set", sets, "Override a scene key (repeatable)");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run) return cmd_run(scene, sets, out, backend);
+    if (*check) return cmd_check(scene, sets);
+  } catch (const breach::SceneError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

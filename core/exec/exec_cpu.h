@@ -1,0 +1,93 @@
+// Breach: the CPU launcher. One loop body (a BREACH_HD lambda or functor) runs here under
+// OpenMP, or on the GPU through exec_cuda.cuh with the same body (DESIGN.md, "one loop
+// body, two launchers"). Also the few collective operations the step needs.
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "core/exec/hd.h"
+
+namespace breach {
+
+struct CpuExec {
+  static constexpr const char* name = "cpu";
+
+  template <class F>
+  static void for_each(std::int64_t n, F f) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) f(static_cast<int>(i));
+  }
+  // For loops whose work per item varies (neighbour passes near walls and free surfaces).
+  template <class F>
+  static void for_each_dynamic(std::int64_t n, F f) {
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::int64_t i = 0; i < n; ++i) f(static_cast<int>(i));
+  }
+
+  static void* allocate(std::size_t bytes) {
+    if (bytes == 0) return nullptr;
+    void* p = std::aligned_alloc(64, (bytes + 63) / 64 * 64);
+    if (!p) throw std::bad_alloc();
+    return p;
+  }
+  static void release(void* p) { std::free(p); }
+  static void copy(void* dst, const void* src, std::size_t bytes) { std::memcpy(dst, src, bytes); }
+  static void to_host(void* dst, const void* src, std::size_t bytes) { std::memcpy(dst, src, bytes); }
+  static void to_device(void* dst, const void* src, std::size_t bytes) { std::memcpy(dst, src, bytes); }
+  static void fill_bytes(void* dst, int value, std::size_t bytes) { std::memset(dst, value, bytes); }
+  static void synchronize() {}
+
+  struct ReduceScratch {};
+  static real reduce_max(const real* a, std::int64_t n, ReduceScratch&) {
+    real m = -std::numeric_limits<real>::infinity();
+#pragma omp parallel for reduction(max : m) schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) m = a[i] > m ? a[i] : m;
+    // A NaN never compares greater: report it explicitly so the watchdog sees it.
+    bool nan = false;
+#pragma omp parallel for reduction(|| : nan) schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) nan = nan || (a[i] != a[i]);
+    return nan ? std::numeric_limits<real>::quiet_NaN() : m;
+  }
+  static std::int64_t reduce_sum(const std::int32_t* a, std::int64_t n, ReduceScratch&) {
+    std::int64_t s = 0;
+#pragma omp parallel for reduction(+ : s) schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) s += a[i];
+    return s;
+  }
+
+  // Stable sort of (key, value) pairs by key, keys in [0, n_keys]. Counting sort: O(n).
+  struct SortScratch {
+    std::vector<std::uint32_t> count;
+    std::vector<std::uint32_t> keys, values;
+  };
+  static void sort_pairs(std::uint32_t* keys, std::uint32_t* values, std::int64_t n,
+                         std::uint32_t n_keys, SortScratch& s) {
+    s.count.assign(std::size_t(n_keys) + 2, 0);
+    s.keys.resize(n);
+    s.values.resize(n);
+    for (std::int64_t i = 0; i < n; ++i) ++s.count[keys[i] + 1];
+    for (std::size_t k = 1; k < s.count.size(); ++k) s.count[k] += s.count[k - 1];
+    for (std::int64_t i = 0; i < n; ++i) {
+      const std::uint32_t dst = s.count[keys[i]]++;
+      s.keys[dst] = keys[i];
+      s.values[dst] = values[i];
+    }
+    std::memcpy(keys, s.keys.data(), n * sizeof(std::uint32_t));
+    std::memcpy(values, s.values.data(), n * sizeof(std::uint32_t));
+  }
+
+  static std::string device_name() {
+    return "CPU, " + std::to_string(omp_get_max_threads()) + " OpenMP threads";
+  }
+};
+
+}  // namespace breach

@@ -1,0 +1,97 @@
+// Breach: neighbour search on a uniform cell grid (cell edge >= the kernel support 2h).
+//
+// Particles are sorted by linear cell index (x fastest), so the particles of one cell, and
+// of three cells adjacent along x, are contiguous. A neighbour query therefore visits 9
+// contiguous ranges in 3D (3 in 2D) instead of 27 cells. Periodic axes wrap the cell index
+// and use the minimum-image separation. Cost per step: O(N) for the sort (counting sort on
+// the CPU, radix sort on the GPU) and O(N * neighbours) for the queries.
+#pragma once
+
+#include <cstdint>
+
+#include "core/exec/hd.h"
+
+namespace breach {
+
+struct GridView {
+  Vec3 origin;              // lower corner of cell (0,0,0), m
+  Vec3 inv_cell;            // 1 / cell edge per axis
+  Vec3 period;              // domain length on periodic axes (0 on non-periodic ones)
+  int nx, ny, nz;           // cells per axis (ny = 1 in 2D)
+  int periodic_x, periodic_y, periodic_z;
+  std::uint32_t n_cells;    // nx * ny * nz; key n_cells marks "no cell" (out of the domain)
+  // cell_start[c] = number of sorted particles with cell key < c, for c = 0..n_cells, so
+  // the particles of cells a..b (contiguous keys) are [cell_start[a], cell_start[b + 1]).
+  const std::uint32_t* cell_start;
+  real support2;            // (2h)^2
+};
+
+BREACH_HD int clamp_int(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+BREACH_HD int cell_coord(real x, real origin, real inv_cell, int n) {
+  return clamp_int(static_cast<int>(floorf((x - origin) * inv_cell)), 0, n - 1);
+}
+
+BREACH_HD std::uint32_t cell_key(const GridView& g, Vec3 p) {
+  const int cx = cell_coord(p.x, g.origin.x, g.inv_cell.x, g.nx);
+  const int cy = cell_coord(p.y, g.origin.y, g.inv_cell.y, g.ny);
+  const int cz = cell_coord(p.z, g.origin.z, g.inv_cell.z, g.nz);
+  return static_cast<std::uint32_t>((cz * g.ny + cy) * g.nx + cx);
+}
+
+// Minimum-image separation on periodic axes.
+BREACH_HD Vec3 wrap_separation(const GridView& g, Vec3 d) {
+  if (g.periodic_x) d.x -= g.period.x * rintf(d.x / g.period.x);
+  if (g.periodic_y) d.y -= g.period.y * rintf(d.y / g.period.y);
+  if (g.periodic_z) d.z -= g.period.z * rintf(d.z / g.period.z);
+  return d;
+}
+
+// Calls f(j, r_ij, r2) for every particle j with 1e-18 <= |r_ij|^2 <= (2h)^2, where
+// r_ij = x - x_j. `positions` are the sorted particle positions (w = code).
+template <class F>
+BREACH_HD void for_each_neighbour(const GridView& g, const Real4* positions, Vec3 x, F&& f) {
+  const int cx = cell_coord(x.x, g.origin.x, g.inv_cell.x, g.nx);
+  const int cy = cell_coord(x.y, g.origin.y, g.inv_cell.y, g.ny);
+  const int cz = cell_coord(x.z, g.origin.z, g.inv_cell.z, g.nz);
+  const int y_lo = g.ny > 1 ? -1 : 0, y_hi = g.ny > 1 ? 1 : 0;
+  const int z_lo = g.nz > 1 ? -1 : 0, z_hi = g.nz > 1 ? 1 : 0;
+  for (int dz = z_lo; dz <= z_hi; ++dz) {
+    int z = cz + dz;
+    if (z < 0 || z >= g.nz) {
+      if (!g.periodic_z) continue;
+      z = (z + g.nz) % g.nz;
+    }
+    for (int dy = y_lo; dy <= y_hi; ++dy) {
+      int y = cy + dy;
+      if (y < 0 || y >= g.ny) {
+        if (!g.periodic_y) continue;
+        y = (y + g.ny) % g.ny;
+      }
+      const int row = (z * g.ny + y) * g.nx;
+      // Non-periodic x: the three cells cx-1..cx+1 are one contiguous range of particles.
+      // Periodic x: visit them one by one with wrapped indices.
+      const int n_ranges = g.periodic_x ? 3 : 1;
+      for (int r = 0; r < n_ranges; ++r) {
+        int x0, x1;
+        if (!g.periodic_x) {
+          x0 = cx > 0 ? cx - 1 : 0;
+          x1 = cx < g.nx - 1 ? cx + 1 : g.nx - 1;
+        } else {
+          x0 = x1 = (cx + r - 1 + g.nx) % g.nx;
+        }
+        const std::uint32_t begin = g.cell_start[row + x0];
+        const std::uint32_t end = g.cell_start[row + x1 + 1];
+        for (std::uint32_t j = begin; j < end; ++j) {
+          const Real4 pj = positions[j];
+          Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
+          if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
+          const real r2 = norm2(d);
+          if (r2 <= g.support2 && r2 >= real(1e-18)) f(static_cast<int>(j), d, r2);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace breach

@@ -1,0 +1,516 @@
+// Breach: the step engine, written once for every backend (DESIGN.md "A step, as data
+// flows"). Exec is CpuExec (OpenMP) or CudaExec (kernels, CUB); every loop body below is a
+// BREACH_HD functor that both launchers run unchanged. Include only from engine_cpu.cpp and
+// engine_cuda.cu, which instantiate it.
+//
+// Public member functions only: nvcc's extended lambdas may not live in private members.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <type_traits>
+#include <string>
+#include <vector>
+
+#include "core/exec/buffer.h"
+#include "core/kernels/cubic_spline.h"
+#include "core/kernels/wendland_c2.h"
+#include "core/neighbours/cell_grid.h"
+#include "core/physics/eos_tait.h"
+#include "core/physics/interaction.h"
+#include "core/solver/engine_base.h"
+#include "core/time/integrators.h"
+
+namespace breach {
+
+namespace passes {
+
+struct CellKeys {
+  GridView g;
+  const Real4* pos;
+  std::uint32_t* keys;
+  std::uint32_t* order;
+  BREACH_HD void operator()(int i) const {
+    const Real4 p = pos[i];
+    keys[i] = code_of(p) == kOut ? g.n_cells : cell_key(g, xyz(p));
+    order[i] = static_cast<std::uint32_t>(i);
+  }
+};
+
+// cell_start[c] = first sorted index with key >= c, for c in 0..n_cells.
+struct CellStart {
+  const std::uint32_t* keys;
+  std::uint32_t n_cells;
+  int n;
+  std::uint32_t* cell_start;
+  BREACH_HD void operator()(int i) const {
+    const std::int64_t prev = i == 0 ? -1 : std::int64_t(keys[i - 1]);
+    const std::int64_t cur = i == n ? std::int64_t(n_cells) : std::int64_t(keys[i]);
+    for (std::int64_t c = prev + 1; c <= cur && c <= std::int64_t(n_cells); ++c)
+      cell_start[c] = static_cast<std::uint32_t>(i);
+  }
+};
+
+template <class T>
+struct Gather {
+  const T* src;
+  const std::uint32_t* order;
+  T* dst;
+  BREACH_HD void operator()(int i) const { dst[i] = src[order[i]]; }
+};
+
+// |a|^2 and |v|^2 over fluid particles, for the time-step limits.
+struct DtTerms {
+  const Real4* pos;
+  const Real4* vel_rho;
+  const Real4* ace_drho;
+  real* acc2;
+  real* vel2;
+  BREACH_HD void operator()(int i) const {
+    const bool fluid = is_fluid(code_of(pos[i]));
+    const Real4 a = ace_drho[i];
+    const Real4 v = vel_rho[i];
+    // A NaN anywhere (also in a boundary density) must reach the watchdog.
+    const bool bad = !(a.x == a.x && a.y == a.y && a.z == a.z && a.w == a.w && v.w == v.w);
+    acc2[i] = bad ? a.x + a.y + a.z + a.w + v.w : (fluid ? a.x * a.x + a.y * a.y + a.z * a.z : real(0));
+    vel2[i] = fluid ? v.x * v.x + v.y * v.y + v.z * v.z : real(0);
+  }
+};
+
+struct CountOut {
+  const Real4* pos;
+  std::int32_t* flag;
+  BREACH_HD void operator()(int i) const { flag[i] = code_of(pos[i]) == kOut ? 1 : 0; }
+};
+
+// Initial density: hydrostatic fluid (rho0 (1 + rho0 g (z_s - z)/B)^(1/gamma)); boundary
+// particles that touch fluid get the same profile (floored at rho0) so that DBC walls start
+// in balance with the column instead of being compressed in the first steps.
+struct InitialDensityPass {
+  GridView g;
+  const Real4* pos;
+  Real4* vel_rho;
+  TaitEos eos;
+  real surface_z, rho0_g;  // rho0 |g|
+  int hydrostatic;
+  BREACH_HD real profile(real z) const {
+    if (!hydrostatic || z >= surface_z) return eos.rho0;
+    return eos.density(rho0_g * (surface_z - z));
+  }
+  BREACH_HD void operator()(int i) const {
+    const Real4 p = pos[i];
+    const code_t c = code_of(p);
+    Real4 v = vel_rho[i];
+    if (is_fluid(c)) {
+      v.w = profile(p.z);
+    } else if (c != kOut) {
+      bool touches_fluid = false;
+      for_each_neighbour(g, pos, xyz(p), [&](int j, Vec3, real) {
+        if (is_fluid(code_of(pos[j]))) touches_fluid = true;
+      });
+      v.w = touches_fluid ? rmax(profile(p.z), eos.rho0) : eos.rho0;
+    }
+    vel_rho[i] = v;
+  }
+};
+
+template <class Kernel>
+struct SamplePass {
+  GridView g;
+  Kernel kernel;
+  TaitEos eos;
+  real mass_fluid;
+  const Real4* pos;
+  const Real4* vel_rho;
+  const Real4* points;
+  Real4* out;  // x: kernel sum, y: Shepard-interpolated pressure
+  BREACH_HD void operator()(int k) const {
+    real ksum = 0, psum = 0;
+    for_each_neighbour(g, pos, xyz(points[k]), [&](int j, Vec3, real r2) {
+      if (!is_fluid(code_of(pos[j]))) return;
+      const real rho = vel_rho[j].w;
+      const real vw = mass_fluid / rho * kernel.w(sqrtf(r2));
+      ksum += vw;
+      psum += vw * eos.pressure(rho);
+    });
+    out[k] = Real4{ksum, ksum > 0 ? psum / ksum : real(0), 0, 0};
+  }
+};
+
+}  // namespace passes
+
+template <class Exec>
+class Engine;
+namespace passes {
+template <class Exec, class Kernel>
+struct SpsPassLauncher;
+}
+
+template <class Exec>
+class Engine final : public EngineBase {
+ public:
+  using ForceFn = void (*)(Engine&);
+
+  Engine(const SolverSetup& s, const ParticleSet& ps) : s_(s), n_(ps.size()) {
+    build_grid();
+    std::vector<Real4> pos(n_), vr(n_, Real4{0, 0, 0, real(s.rho0)});
+    std::vector<std::uint32_t> id(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const auto& x = ps.position[i];
+      pos[i] = Real4{real(x[0]), real(x[1]), real(x[2]), code_as_real(ps.code[i])};
+      id[i] = static_cast<std::uint32_t>(i);
+    }
+    pos_.upload(pos);
+    vel_rho_.upload(vr);
+    id_.upload(id);
+    ace_drho_.resize(n_);
+    visc_dt_.resize(n_);
+    acc2_.resize(n_);
+    vel2_.resize(n_);
+    keys_.resize(n_);
+    order_.resize(n_);
+    tmp4_.resize(n_);
+    tmp_u32_.resize(n_);
+    flags_.resize(n_);
+    cell_start_.resize(std::size_t(grid_.n_cells) + 1);
+    if (s_.integrator == IntegratorKind::verlet) vel_rho_prev_.resize(n_);
+    else {
+      pos0_.resize(n_);
+      vel_rho0_.resize(n_);
+    }
+    if (s_.viscosity == ViscosityKind::laminar_sps) sps_.resize(n_);
+    boundary_ = make_boundary_module(s_.boundary);
+    select_force();
+    sort_particles();
+    initial_density();
+    if (s_.integrator == IntegratorKind::verlet) vel_rho_prev_.copy_from(vel_rho_);
+    dt_next_ = s_.dt_fixed ? *s_.dt_fixed : s_.cfl * s_.h / s_.c0;
+  }
+
+  // --- EngineBase ---------------------------------------------------------------------
+  double time() const override { return t_; }
+  long steps() const override { return step_; }
+  std::size_t size() const override { return n_; }
+  std::string backend() const override { return Exec::name; }
+  std::string device_name() const override { return Exec::device_name(); }
+
+  std::size_t bytes_per_particle() const override {
+    std::size_t b = pos_.bytes() + vel_rho_.bytes() + id_.bytes() + ace_drho_.bytes() + visc_dt_.bytes() +
+                    acc2_.bytes() + vel2_.bytes() + keys_.bytes() + order_.bytes() + tmp4_.bytes() +
+                    tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
+                    vel_rho0_.bytes() + sps_.bytes();
+    return n_ ? b / n_ : 0;
+  }
+
+  StepReport step() override {
+    StepReport r;
+    sort_particles();
+    if (s_.integrator == IntegratorKind::verlet) {
+      force_(*this);
+      const double limit = dt_limit(r);
+      const double dt = s_.dt_fixed ? *s_.dt_fixed : limit;
+      ++verlet_counter_;
+      const bool euler = verlet_counter_ >= s_.verlet_steps;
+      if (euler) verlet_counter_ = 0;
+      VerletUpdate u{coefficients(dt), euler, pos_.data(), vel_rho_.data(), vel_rho_prev_.data(),
+                     ace_drho_.data()};
+      Exec::for_each(n_, u);
+      r.dt = dt;
+    } else {
+      const double dt = dt_next_;
+      pos0_.copy_from(pos_);
+      vel_rho0_.copy_from(vel_rho_);
+      const StepCoefficients c = coefficients(dt);
+      force_(*this);
+      double limit = dt_limit(r);
+      Exec::for_each(n_, SymplecticPredictor{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(),
+                                             pos_.data(), vel_rho_.data()});
+      force_(*this);
+      limit = std::min(limit, dt_limit(r));
+      Exec::for_each(n_, SymplecticCorrector{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(),
+                                             pos_.data(), vel_rho_.data()});
+      dt_next_ = s_.dt_fixed ? *s_.dt_fixed : limit;
+      r.dt = dt;
+    }
+    t_ += r.dt;
+    ++step_;
+    r.time = t_;
+    r.step = step_;
+    return r;
+  }
+
+  HostSnapshot snapshot() override {
+    Exec::synchronize();
+    const auto pos = pos_.download();
+    const auto vr = vel_rho_.download();
+    const auto id = id_.download();
+    HostSnapshot h;
+    h.time = t_;
+    h.step = step_;
+    h.position.resize(n_);
+    h.velocity_density.resize(n_);
+    h.pressure.resize(n_);
+    h.code.resize(n_);
+    const TaitEos eos = eos_();
+    for (std::size_t k = 0; k < n_; ++k) {
+      const std::uint32_t i = id[k];
+      h.position[i] = pos[k];
+      h.velocity_density[i] = vr[k];
+      h.code[i] = code_of(pos[k]);
+      h.pressure[i] = eos.pressure(vr[k].w);
+    }
+    return h;
+  }
+
+  std::vector<Sample> sample(const std::vector<Vec3d>& points) override {
+    std::vector<Sample> out(points.size());
+    if (points.empty()) return out;
+    std::vector<Real4> hp(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k)
+      hp[k] = Real4{real(points[k][0]), real(points[k][1]), real(points[k][2]), 0};
+    Buffer<Exec, Real4> dp, dout(points.size());
+    dp.upload(hp);
+    if (s_.kernel == KernelKind::wendland)
+      Exec::for_each(points.size(), passes::SamplePass<WendlandC2>{grid(), wendland(), eos_(), real(s_.mass_fluid),
+                                                                   pos_.data(), vel_rho_.data(), dp.data(), dout.data()});
+    else
+      Exec::for_each(points.size(), passes::SamplePass<CubicSpline>{grid(), cubic(), eos_(), real(s_.mass_fluid),
+                                                                    pos_.data(), vel_rho_.data(), dp.data(), dout.data()});
+    const auto h = dout.download();
+    for (std::size_t k = 0; k < points.size(); ++k) out[k] = Sample{h[k].x, h[k].y};
+    return out;
+  }
+
+  std::int64_t count_out() override {
+    Exec::for_each(n_, passes::CountOut{pos_.data(), flags_.data()});
+    return Exec::reduce_sum(flags_.data(), n_, reduce_scratch_);
+  }
+
+  // --- building blocks (public for nvcc's extended-lambda rules; not part of the API) --
+  TaitEos eos_() const { return TaitEos::make(s_.rho0, s_.c0, s_.gamma); }
+  WendlandC2 wendland() const { return WendlandC2::make(s_.h, s_.dim); }
+  CubicSpline cubic() const { return CubicSpline::make(s_.h, s_.dim, s_.dp); }
+
+  GridView grid() const {
+    GridView g = grid_;
+    g.cell_start = cell_start_.data();
+    return g;
+  }
+
+  void build_grid() {
+    const double cell = s_.support;
+    GridView& g = grid_;
+    int n[3];
+    double edge[3];
+    for (int a = 0; a < 3; ++a) {
+      const double len = s_.domain.max[a] - s_.domain.min[a];
+      if (a == 1 && s_.dim == 2) {
+        n[a] = 1;
+        edge[a] = 1;
+        continue;
+      }
+      // Periodic axes tile the domain exactly; others get cells of edge 2h.
+      n[a] = std::max(1, s_.domain.periodic[a] ? int(std::floor(len / cell)) : int(std::ceil(len / cell)));
+      edge[a] = s_.domain.periodic[a] ? len / n[a] : cell;
+    }
+    const double total = double(n[0]) * n[1] * n[2];
+    if (total > 2.0e9)
+      throw std::runtime_error("the cell grid would need " + std::to_string(total) +
+                               " cells; shrink the domain or coarsen dp");
+    g.origin = Vec3{real(s_.domain.min[0]), real(s_.domain.min[1]), real(s_.domain.min[2])};
+    g.inv_cell = Vec3{real(1.0 / edge[0]), real(1.0 / edge[1]), real(1.0 / edge[2])};
+    g.nx = n[0];
+    g.ny = n[1];
+    g.nz = n[2];
+    g.periodic_x = s_.domain.periodic[0];
+    g.periodic_y = s_.domain.periodic[1];
+    g.periodic_z = s_.domain.periodic[2];
+    g.period = Vec3{real(s_.domain.max[0] - s_.domain.min[0]), real(s_.domain.max[1] - s_.domain.min[1]),
+                    real(s_.domain.max[2] - s_.domain.min[2])};
+    g.n_cells = static_cast<std::uint32_t>(total);
+    g.support2 = real(s_.support * s_.support);
+    g.cell_start = nullptr;
+  }
+
+  // Neighbour search: key by cell, stable sort, permute the fields, cell ranges.
+  void sort_particles() {
+    Exec::for_each(n_, passes::CellKeys{grid_, pos_.data(), keys_.data(), order_.data()});
+    Exec::sort_pairs(keys_.data(), order_.data(), n_, grid_.n_cells, sort_scratch_);
+    permute(pos_);
+    permute(vel_rho_);
+    if (vel_rho_prev_.size()) permute(vel_rho_prev_);
+    Exec::for_each(n_, passes::Gather<std::uint32_t>{id_.data(), order_.data(), tmp_u32_.data()});
+    id_.swap(tmp_u32_);
+    Exec::for_each(n_ + 1, passes::CellStart{keys_.data(), grid_.n_cells, int(n_), cell_start_.data()});
+  }
+  void permute(Buffer<Exec, Real4>& b) {
+    Exec::for_each(n_, passes::Gather<Real4>{b.data(), order_.data(), tmp4_.data()});
+    b.swap(tmp4_);
+  }
+
+  void initial_density() {
+    const double g = std::sqrt(s_.gravity[0] * s_.gravity[0] + s_.gravity[1] * s_.gravity[1] +
+                               s_.gravity[2] * s_.gravity[2]);
+    Exec::for_each(n_, passes::InitialDensityPass{grid(), pos_.data(), vel_rho_.data(), eos_(),
+                                                  real(s_.surface_z), real(s_.rho0 * g),
+                                                  s_.initial_density == InitialDensity::hydrostatic});
+  }
+
+  StepCoefficients coefficients(double dt) const {
+    StepCoefficients c;
+    c.dt = real(dt);
+    c.gravity = Vec3{real(s_.gravity[0]), real(s_.gravity[1]), real(s_.gravity[2])};
+    c.rho0 = real(s_.rho0);
+    const auto& d = s_.domain;
+    c.domain.lo = Vec3{real(d.min[0]), real(d.min[1]), real(d.min[2])};
+    c.domain.hi = Vec3{real(d.max[0]), real(d.max[1]), real(d.max[2])};
+    if (s_.dim == 2) c.domain.lo.y = c.domain.hi.y = 0;
+    c.domain.period = grid_.period;
+    c.domain.periodic_x = d.periodic[0];
+    c.domain.periodic_y = d.periodic[1];
+    c.domain.periodic_z = d.periodic[2];
+    c.bodies = s_.motion.over_step(t_, dt);
+    return c;
+  }
+
+  InteractionParams interaction_params() const {
+    InteractionParams p;
+    p.grid = grid();
+    p.eos = eos_();
+    p.mass_fluid = real(s_.mass_fluid);
+    p.mass_bound = real(s_.mass_bound);
+    p.h = real(s_.h);
+    p.eta2 = real(0.01 * s_.h * s_.h);
+    p.alpha = real(s_.alpha);
+    p.alpha_bound = real(s_.alpha_bound);
+    p.cbar = real(s_.c0);
+    p.nu = real(s_.nu);
+    p.ddt_coef = real(s_.ddt_delta * 2 * s_.h * s_.c0);
+    const double g = std::sqrt(s_.gravity[0] * s_.gravity[0] + s_.gravity[1] * s_.gravity[1] +
+                               s_.gravity[2] * s_.gravity[2]);
+    p.ddt_gz = real(s_.rho0 * g / s_.b_eos);
+    p.tensile_coef_pos = real(0.01);
+    p.tensile_coef_neg = real(0.2);
+    p.rule = boundary_->pair_rule();
+    return p;
+  }
+
+  template <class Kernel, ViscosityKind V, DensityDiffusionKind D>
+  static void run_force(Engine& e) {
+    e.boundary_->prepare(PrepareContext{Exec::name, e.n_, e.grid(), e.pos_.data(), e.vel_rho_.data(), e.t_});
+    Kernel k;
+    if constexpr (std::is_same_v<Kernel, WendlandC2>) k = e.wendland();
+    else k = e.cubic();
+    if constexpr (V == ViscosityKind::laminar_sps) {
+      // Smagorinsky constant Cs = 0.12, C_I = 0.0066, Delta = dp / sqrt(dim) (DualSPHysics'
+      // dp_sps). DualSPHysics 5.4 also folds a factor 2/3 into (Cs Delta)^2; Breach keeps the
+      // textbook nu_t = (Cs Delta)^2 |S| (Dalrymple & Rogers 2006).
+      const double delta = e.s_.dp / std::sqrt(double(e.s_.dim));
+      passes::SpsPassLauncher<Exec, Kernel>::run(e, k, real(0.12 * 0.12 * delta * delta),
+                                                 real(2.0 / 3.0 * 0.0066 * delta * delta));
+    }
+    ForcePass<Kernel, V, D> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.sps_.data(),
+                              e.ace_drho_.data(), e.visc_dt_.data()};
+    Exec::for_each_dynamic(e.n_, f);
+  }
+
+  template <class Kernel, ViscosityKind V>
+  ForceFn pick_ddt() {
+    switch (s_.density_diffusion) {
+      case DensityDiffusionKind::none: return &run_force<Kernel, V, DensityDiffusionKind::none>;
+      case DensityDiffusionKind::molteni: return &run_force<Kernel, V, DensityDiffusionKind::molteni>;
+      case DensityDiffusionKind::fourtakas: return &run_force<Kernel, V, DensityDiffusionKind::fourtakas>;
+      case DensityDiffusionKind::fourtakas_full:
+        return &run_force<Kernel, V, DensityDiffusionKind::fourtakas_full>;
+    }
+    return nullptr;
+  }
+  template <class Kernel>
+  ForceFn pick_visc() {
+    switch (s_.viscosity) {
+      case ViscosityKind::artificial: return pick_ddt<Kernel, ViscosityKind::artificial>();
+      case ViscosityKind::laminar: return pick_ddt<Kernel, ViscosityKind::laminar>();
+      case ViscosityKind::laminar_sps: return pick_ddt<Kernel, ViscosityKind::laminar_sps>();
+    }
+    return nullptr;
+  }
+  // The one dispatch point from scene names to a compiled configuration.
+  void select_force() {
+    force_ = s_.kernel == KernelKind::wendland ? pick_visc<WendlandC2>() : pick_visc<CubicSpline>();
+  }
+
+  // Next dt from this interaction: CFL * min(sqrt(h/|a|max), h/(max(c0,10 vmax) + h visc_max),
+  // h^2/(lambda nu)); PHYSICS.md section 5. Stops with a diagnostic on NaN.
+  double dt_limit(StepReport& r) {
+    Exec::for_each(n_, passes::DtTerms{pos_.data(), vel_rho_.data(), ace_drho_.data(), acc2_.data(), vel2_.data()});
+    const double a2 = Exec::reduce_max(acc2_.data(), n_, reduce_scratch_);
+    const double v2 = Exec::reduce_max(vel2_.data(), n_, reduce_scratch_);
+    const double vm = Exec::reduce_max(visc_dt_.data(), n_, reduce_scratch_);
+    if (!(a2 == a2) || !(v2 == v2) || !(vm == vm)) blow_up("NaN in acceleration, velocity or density");
+    const double amax = std::sqrt(std::max(a2, 1e-30));
+    const double dt_f = std::sqrt(s_.h / amax);
+    const double dt_cv = s_.h / (std::max(s_.c0, 10.0 * std::sqrt(v2)) + s_.h * std::max(vm, 0.0));
+    double dt = std::min(dt_f, dt_cv);
+    if (s_.viscosity != ViscosityKind::artificial && s_.nu > 0)
+      dt = std::min(dt, s_.h * s_.h / (s_.viscous_dt_relaxation * s_.nu));
+    dt *= s_.cfl;
+    if (dt < s_.dt_min) {
+      dt = s_.dt_min;
+      r.dt_clamped = true;
+    }
+    return dt;
+  }
+
+  [[noreturn]] void blow_up(const std::string& cause) {
+    Exec::synchronize();
+    const auto pos = pos_.download();
+    const auto vr = vel_rho_.download();
+    const auto a = ace_drho_.download();
+    const auto id = id_.download();
+    std::ostringstream os;
+    os << "numerical blow-up at step " << step_ << ", t = " << t_ << " s: " << cause;
+    for (std::size_t k = 0; k < n_; ++k) {
+      const bool bad = !(a[k].x == a[k].x && a[k].y == a[k].y && a[k].z == a[k].z && a[k].w == a[k].w &&
+                         vr[k].w == vr[k].w && vr[k].x == vr[k].x);
+      if (bad) {
+        os << "; first bad particle id " << id[k] << " (code " << code_of(pos[k]) << ") at (" << pos[k].x << ", "
+           << pos[k].y << ", " << pos[k].z << ") m, density " << vr[k].w
+           << " kg/m^3; probable cause: time step too large for the forces, or particles overlapping";
+        break;
+      }
+    }
+    throw NumericalBlowUp(os.str());
+  }
+
+  // --- state --------------------------------------------------------------------------
+  SolverSetup s_;
+  std::size_t n_;
+  GridView grid_{};
+  double t_ = 0, dt_next_ = 0;
+  long step_ = 0;
+  int verlet_counter_ = 0;
+  ForceFn force_ = nullptr;
+  std::unique_ptr<BoundaryModule> boundary_;
+  Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_;
+  Buffer<Exec, real> visc_dt_, acc2_, vel2_;
+  Buffer<Exec, std::uint32_t> id_, keys_, order_, tmp_u32_, cell_start_;
+  Buffer<Exec, std::int32_t> flags_;
+  Buffer<Exec, SpsTensor> sps_;
+  typename Exec::SortScratch sort_scratch_;
+  typename Exec::ReduceScratch reduce_scratch_;
+};
+
+namespace passes {
+template <class Exec, class Kernel>
+struct SpsPassLauncher {
+  static void run(Engine<Exec>& e, const Kernel& k, real smag, real blin) {
+    SpsPass<Kernel> p{e.grid(), k, real(e.s_.mass_fluid), real(e.s_.mass_bound), smag, blin,
+                      e.pos_.data(), e.vel_rho_.data(), e.sps_.data()};
+    Exec::for_each_dynamic(e.n_, p);
+  }
+};
+}  // namespace passes
+
+}  // namespace breach

@@ -1,0 +1,61 @@
+// Breach: the backend-independent face of the step engine. The driver (simulation.h)
+// holds one EngineBase; engine.h implements it once, for CpuExec and for CudaExec.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/io/output.h"
+#include "core/scene/geometry.h"
+#include "core/solver/setup.h"
+
+namespace breach {
+
+// A numerical blow-up: which particle, where, when, and the probable cause.
+class NumericalBlowUp : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct StepReport {
+  double time = 0, dt = 0;
+  long step = 0;
+  bool dt_clamped = false;  // dt fell below dt_min and was clamped
+};
+
+// Kernel-weighted sums at sample points over fluid particles:
+//   kernel_sum = sum_j V_j W(x - x_j), pressure = sum_j p_j V_j W / kernel_sum.
+struct Sample {
+  double kernel_sum = 0, pressure = 0;
+};
+
+class EngineBase {
+ public:
+  virtual ~EngineBase() = default;
+  virtual StepReport step() = 0;
+  virtual double time() const = 0;
+  virtual long steps() const = 0;
+  virtual HostSnapshot snapshot() = 0;
+  virtual std::vector<Sample> sample(const std::vector<Vec3d>& points) = 0;
+  virtual std::int64_t count_out() = 0;
+  virtual std::size_t size() const = 0;
+  virtual std::size_t bytes_per_particle() const = 0;
+  virtual std::string backend() const = 0;
+  virtual std::string device_name() const = 0;
+};
+
+std::unique_ptr<EngineBase> make_engine_cpu(const SolverSetup& setup, const ParticleSet& particles);
+#if defined(BREACH_WITH_CUDA)
+std::unique_ptr<EngineBase> make_engine_cuda(const SolverSetup& setup, const ParticleSet& particles);
+#endif
+// Whether this build has the CUDA backend and a usable GPU is present.
+bool cuda_available();
+
+// backend: "auto" (CUDA when available), "cpu" or "cuda".
+std::unique_ptr<EngineBase> make_engine(const std::string& backend, const SolverSetup& setup,
+                                        const ParticleSet& particles);
+
+}  // namespace breach

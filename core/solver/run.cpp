@@ -1,0 +1,190 @@
+#include "core/solver/run.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include <fmt/core.h>
+
+#include "core/io/output.h"
+#include "core/scene/geometry.h"
+#include "core/solver/setup.h"
+
+namespace breach {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Bytes per particle of the engine's fields for a setup (mirrors Engine's buffers).
+std::size_t estimate_bytes_per_particle(const SolverSetup& s) {
+  std::size_t b = 16 /*pos*/ + 16 /*vel_rho*/ + 4 /*id*/ + 16 /*ace_drho*/ + 4 * 3 /*dt terms*/ +
+                  4 * 2 /*keys, order*/ + 16 + 4 /*permutation scratch*/ + 4 /*flags*/;
+  b += s.integrator == IntegratorKind::verlet ? 16 : 32;
+  if (s.viscosity == ViscosityKind::laminar_sps) b += 24;
+  return b;
+}
+
+class Progress {
+ public:
+  Progress(double t_end, double interval, bool quiet)
+      : t_end_(t_end), interval_(interval), quiet_(quiet), tty_(isatty(STDERR_FILENO)) {}
+  void update(double t, long steps, double wall, bool force = false) {
+    if (quiet_) return;
+    if (!force && wall - last_ < interval_) return;
+    const double sps = wall > 0 ? steps / wall : 0;
+    const double frac = std::min(1.0, t / t_end_);
+    const double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
+    const std::string line = fmt::format("t = {:.4f} s  {:5.1f} %  step {}  {:.1f} steps/s  ETA {:.0f} s", t,
+                                         100 * frac, steps, sps, eta);
+    if (tty_) fmt::print(stderr, "\r{:<78}", line);
+    else fmt::print(stderr, "{}\n", line);
+    last_ = wall;
+    printed_ = true;
+  }
+  void finish() {
+    if (tty_ && printed_ && !quiet_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  double t_end_, interval_;
+  bool quiet_, tty_;
+  double last_ = -1e30;
+  bool printed_ = false;
+};
+
+}  // namespace
+
+SceneReport check_scene(const Scene& scene) {
+  const ParticleSet ps = build_particles(scene);
+  const SolverSetup s = make_setup(scene, ps);
+  SceneReport r;
+  r.n_fluid = ps.n_fluid;
+  r.n_wall = ps.n_wall;
+  r.n_body = ps.n_body;
+  r.h = s.h;
+  r.c0 = s.c0;
+  r.dt_estimate = s.cfl * s.h / s.c0;
+  r.effects = s.active_effects();
+  r.bytes_per_particle = estimate_bytes_per_particle(s);
+  return r;
+}
+
+RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFactory& make_observers) {
+  using clock = std::chrono::steady_clock;
+  // Everything that can fail on bad input happens before the output directory exists.
+  const ParticleSet ps = build_particles(scene);
+  const SolverSetup setup = make_setup(scene, ps);
+  const std::string backend = opt.backend.empty() ? scene.run.backend : opt.backend;
+
+  fs::create_directories(opt.out_dir);
+  {
+    std::ofstream f(fs::path(opt.out_dir) / "scene.toml");
+    f << "# Effective scene of this run (after --set overrides), read from " << scene.file << "\n"
+      << scene.effective_toml << "\n";
+  }
+  auto engine = make_engine(backend, setup, ps);
+  std::vector<std::unique_ptr<Observer>> observers;
+  if (make_observers) observers = make_observers(scene, setup, opt.out_dir);
+  std::unique_ptr<SnapshotWriter> snaps;
+  if (opt.write_snapshots && scene.output.snapshot_interval > 0)
+    snaps = std::make_unique<SnapshotWriter>((fs::path(opt.out_dir) / "snapshots").string());
+
+  RunResult res;
+  res.backend = engine->backend();
+  res.device = engine->device_name();
+  if (!opt.quiet) {
+    fmt::print(stderr, "Breach {}: {} particles ({} fluid, {} wall, {} body) on {} ({})\n", BREACH_VERSION,
+               ps.size(), ps.n_fluid, ps.n_wall, ps.n_body, res.backend, res.device);
+    std::string eff;
+    for (const auto& e : setup.active_effects()) eff += (eff.empty() ? "" : ", ") + e;
+    fmt::print(stderr, "  dp = {} m, h = {:.5g} m, c0 = {:.4g} m/s, effects: {}\n", setup.dp, setup.h, setup.c0, eff);
+    fmt::print(stderr, "  memory: {} bytes per particle on the {}\n", engine->bytes_per_particle(), res.backend);
+  }
+
+  const auto t0 = clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  Progress progress(setup.t_end, scene.output.progress_interval, opt.quiet);
+  double next_probe = 0, next_snap = 0;
+  long clamped = 0;
+  double last_snap = -1;
+  const double eps = 1e-12;
+  auto observe = [&](bool force) {
+    if (force || engine->time() >= next_probe - eps) {
+      for (auto& o : observers) o->observe(*engine);
+      while (next_probe <= engine->time() + eps) next_probe += scene.output.probe_interval;
+    }
+    if (snaps && (force || engine->time() >= next_snap - eps)) {
+      snaps->write(engine->snapshot());
+      last_snap = engine->time();
+      while (next_snap <= engine->time() + eps) next_snap += scene.output.snapshot_interval;
+    }
+  };
+  try {
+    observe(true);
+    while (engine->time() < setup.t_end - eps) {
+      if (setup.max_steps && engine->steps() >= *setup.max_steps) break;
+      const StepReport r = engine->step();
+      if (r.dt_clamped) ++clamped;
+      observe(false);
+      progress.update(engine->time(), engine->steps(), wall());
+    }
+    res.completed = true;
+  } catch (const NumericalBlowUp& e) {
+    res.error = e.what();
+    fmt::print(stderr, "\nerror: {}\n", e.what());
+  }
+  progress.update(engine->time(), engine->steps(), wall(), true);
+  progress.finish();
+  res.wall_seconds = wall();
+  res.steps = engine->steps();
+  res.time = engine->time();
+  if (res.completed) {
+    // The final state is always written, whatever the snapshot interval.
+    if (snaps && last_snap < engine->time()) snaps->write(engine->snapshot());
+  }
+  res.particles_out = engine->count_out();
+  res.particle_steps_per_second = res.wall_seconds > 0 ? double(ps.size()) * res.steps / res.wall_seconds : 0;
+
+  nlohmann::json j;
+  j["breach_version"] = BREACH_VERSION;
+  j["scene"] = scene.name;
+  j["scene_file"] = scene.file;
+  j["completed"] = res.completed;
+  if (!res.completed) j["error"] = res.error;
+  j["particles"] = {{"total", ps.size()}, {"fluid", ps.n_fluid}, {"wall", ps.n_wall}, {"body", ps.n_body},
+                    {"out_of_domain", res.particles_out}};
+  j["steps"] = res.steps;
+  j["simulated_time_s"] = res.time;
+  j["wall_seconds"] = res.wall_seconds;
+  j["particle_steps_per_second"] = res.particle_steps_per_second;
+  j["dt_clamped_steps"] = clamped;
+  j["active_effects"] = setup.active_effects();
+  j["bytes_per_particle"] = engine->bytes_per_particle();
+  j["backend"] = res.backend;
+  j["device"] = res.device;
+  j["dp_m"] = setup.dp;
+  j["h_m"] = setup.h;
+  j["c0_m_per_s"] = setup.c0;
+  std::vector<std::string> obs;
+  for (auto& o : observers) obs.push_back(o->name());
+  j["probes"] = obs;
+  {
+    std::ofstream f(fs::path(opt.out_dir) / "summary.json");
+    f << j.dump(2) << "\n";
+  }
+  if (!opt.quiet) {
+    fmt::print(stderr, "done: {} steps, {:.4g} s simulated in {:.2f} s wall, {:.4g} particle-steps/s, {} particles out\n",
+               res.steps, res.time, res.wall_seconds, res.particle_steps_per_second, res.particles_out);
+    if (res.particles_out > 0)
+      fmt::print(stderr, "warning: {} particles left the domain (counted in summary.json)\n", res.particles_out);
+  }
+  return res;
+}
+
+}  // namespace breach

@@ -1,0 +1,96 @@
+#include "core/solver/setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace breach {
+
+std::vector<std::string> SolverSetup::active_effects() const {
+  std::vector<std::string> e;
+  e.push_back(std::string("kernel:") + to_string(kernel));
+  e.push_back(std::string("viscosity:") + to_string(viscosity));
+  if (density_diffusion != DensityDiffusionKind::none)
+    e.push_back(std::string("density_diffusion:") + to_string(density_diffusion));
+  e.push_back(std::string("integrator:") + to_string(integrator));
+  e.push_back("boundary:" + boundary);
+  if (kernel == KernelKind::cubic) e.push_back("tensile_correction");
+  if (motion.size() > 0) e.push_back("imposed_motion:" + std::to_string(motion.size()));
+  for (int a = 0; a < 3; ++a)
+    if (domain.periodic[a]) e.push_back(std::string("periodic:") + "xyz"[a]);
+  return e;
+}
+
+SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
+  SolverSetup s;
+  const auto& ph = scene.physics;
+  s.dim = scene.domain.dim;
+  s.dp = scene.run.dp;
+  s.h = ph.hdp ? *ph.hdp * s.dp : ph.coefh * std::sqrt(double(s.dim)) * s.dp;
+  s.support = 2 * s.h;
+  if (scene.materials.size() != 1)
+    throw SceneError(scene.file, 0, "material",
+                     "exactly one [[material]] is supported until multiphase lands; got " +
+                         std::to_string(scene.materials.size()));
+  const MaterialSpec& mat = scene.materials.front();
+  s.rho0 = mat.density;
+  s.gamma = ph.gamma;
+  s.gravity = ph.gravity;
+  const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] +
+                             s.gravity[2] * s.gravity[2]);
+
+  double zmin = std::numeric_limits<double>::infinity(), zmax = -zmin;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (particles.code[i] == kFluid) {
+      zmin = std::min(zmin, particles.position[i][2]);
+      zmax = std::max(zmax, particles.position[i][2]);
+    }
+  if (particles.n_fluid == 0)
+    throw SceneError(scene.file, 0, "fluid", "the fluid blocks produced no particles at dp = " +
+                                                 std::to_string(s.dp) + " m");
+  // Lattice nodes stand for cells of edge dp: the water surface lies dp/2 above the top node.
+  s.surface_z = zmax + 0.5 * s.dp;
+  s.swl_height = ph.still_water_height ? *ph.still_water_height : (zmax - zmin) + s.dp;
+  if (ph.speed_of_sound) {
+    s.c0 = *ph.speed_of_sound;
+  } else {
+    if (g <= 0)
+      throw SceneError(scene.file, 0, "physics.speed_of_sound",
+                       "with zero gravity the speed of sound must be given explicitly (m/s)");
+    s.c0 = ph.coefsound * std::sqrt(g * s.swl_height);
+  }
+  s.b_eos = s.c0 * s.c0 * s.rho0 / s.gamma;
+  const double vol = std::pow(s.dp, s.dim);
+  s.mass_fluid = s.rho0 * vol;
+  s.mass_bound = s.rho0 * vol;
+  s.nu = mat.viscosity / mat.density;
+  s.alpha = ph.artificial_alpha;
+  s.alpha_bound = ph.artificial_alpha * ph.viscosity_bound_factor;
+  s.ddt_delta = ph.density_diffusion_delta;
+  s.kernel = ph.kernel;
+  s.viscosity = ph.viscosity;
+  s.density_diffusion = ph.density_diffusion;
+  s.integrator = ph.integrator;
+  s.initial_density = ph.initial_density;
+  s.verlet_steps = ph.verlet_steps;
+  s.cfl = ph.cfl;
+  s.dt_min = scene.run.coef_dt_min * s.h / s.c0;
+  s.dt_fixed = scene.run.dt_fixed;
+  s.t_end = scene.run.t_end;
+  s.max_steps = scene.run.max_steps;
+  s.domain = scene.domain;
+  s.boundary = ph.boundary;
+  s.motion = ImposedMotion(scene.bodies);
+  for (int a = 0; a < 3; ++a) {
+    if (!s.domain.periodic[a]) continue;
+    const double len = s.domain.max[a] - s.domain.min[a];
+    if (len < 3 * s.support)
+      throw SceneError(scene.file, 0, "domain.periodic",
+                       std::string("periodic axis ") + "xyz"[a] + " must be at least 3 kernel supports (" +
+                           std::to_string(3 * s.support) + " m) long; it is " + std::to_string(len) + " m");
+  }
+  return s;
+}
+
+}  // namespace breach

@@ -1,0 +1,48 @@
+// Breach: the constants a run derives once from its scene and particles (h, c0, masses,
+// time-step limits), in physical units, with the formulas of PHYSICS.md sections 1, 2, 5.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/motion/imposed_motion.h"
+#include "core/scene/geometry.h"
+#include "core/scene/scene.h"
+
+namespace breach {
+
+struct SolverSetup {
+  int dim = 3;
+  double dp = 0, h = 0, support = 0;
+  double rho0 = 1000, gamma = 7, c0 = 0, b_eos = 0;
+  double surface_z = 0;      // free surface of the initial hydrostatic profile, m
+  double swl_height = 0;     // still-water depth used for c0, m
+  double mass_fluid = 0, mass_bound = 0;
+  double nu = 0;             // kinematic viscosity (laminar term), m^2/s
+  double alpha = 0, alpha_bound = 0;
+  double ddt_delta = 0;
+  double viscous_dt_relaxation = 0.2;  // lambda in dt_nu = h^2 / (lambda nu)
+  Vec3d gravity{0, 0, -9.81};
+  KernelKind kernel = KernelKind::wendland;
+  ViscosityKind viscosity = ViscosityKind::artificial;
+  DensityDiffusionKind density_diffusion = DensityDiffusionKind::none;
+  IntegratorKind integrator = IntegratorKind::symplectic;
+  InitialDensity initial_density = InitialDensity::hydrostatic;
+  int verlet_steps = 40;
+  double cfl = 0.2;
+  double dt_min = 0;
+  std::optional<double> dt_fixed;
+  double t_end = 1;
+  std::optional<long> max_steps;
+  DomainSpec domain;
+  ImposedMotion motion;
+  std::string boundary = "dbc";
+
+  // Names of the active effects, for the run log and summary.json.
+  std::vector<std::string> active_effects() const;
+};
+
+SolverSetup make_setup(const Scene& scene, const ParticleSet& particles);
+
+}  // namespace breach

@@ -1,0 +1,48 @@
+// Breach: probes that measure what the experiments measured (PHYSICS.md section 9):
+//  front     first point along a line (from its start) where the fluid kernel sum
+//            sum_j V_j W drops below the threshold, linearly interpolated; reported as the
+//            coordinate along the line's dominant axis (x for a horizontal line along x).
+//  height    the same along a vertical line from the bed up: the free-surface z.
+//  pressure  Shepard-interpolated pressure at a point (0 where the kernel sum is below
+//            the threshold, i.e. the point is dry).
+// Thresholds default to 0.5 in 3D and 0.4 in 2D (DualSPHysics' gauges). Each probe writes
+// DIR/probes/<name>.csv with header time_s,<quantity>.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/io/output.h"
+#include "core/solver/run.h"
+
+namespace breach::validation {
+
+// Position along [0, 1] of the line where `ksum` first drops below `threshold`, with linear
+// interpolation between samples; 0 if the first sample is already below, 1 if none is.
+double first_crossing(const std::vector<double>& ksum, double threshold);
+
+class ProbeSet final : public Observer {
+ public:
+  ProbeSet(const Scene& scene, const SolverSetup& setup, const std::string& out_dir);
+  void observe(EngineBase& engine) override;
+  std::string name() const override { return "probes"; }
+  // Last value of each probe, in scene order (for tests and the summary).
+  const std::vector<double>& last_values() const { return last_; }
+
+ private:
+  struct Probe {
+    ProbeSpec spec;
+    std::vector<Vec3d> points;
+    int axis = 0;
+    double threshold = 0.5;
+    std::unique_ptr<SeriesWriter> csv;
+  };
+  std::vector<Probe> probes_;
+  std::vector<double> last_;
+};
+
+// The observer factory `breach run` uses: the scene's [[probe]] list.
+ObserverFactory scene_probes();
+
+}  // namespace breach::validation
