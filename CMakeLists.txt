@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(Breach VERSION 0.1.0 LANGUAGES CXX)
+project(Breach VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 try-compiles a C file
 
 # ---------------------------------------------------------------------------
 # Options
