@@ -218,8 +218,13 @@ void SnapshotWriter::write_xdmf() const {
     const std::string stem = e.file.substr(0, e.file.size() - 3);  // without ".h5"
     x += fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", stem);
     x += fmt::format("        <Time Value=\"{}\"/>\n", e.time);
-    x += fmt::format("        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n",
+    // One vertex cell per particle, its connectivity the id dataset (0..N-1). Without a
+    // connectivity item ParaView's Xdmf3 reader makes points but no cells, which the
+    // default Surface representation does not draw.
+    x += fmt::format("        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\">\n",
                      e.n);
+    x += "          " + item("id", false, "UInt") + "\n";
+    x += "        </Topology>\n";
     x += "        <Geometry GeometryType=\"XYZ\">\n";
     x += "          " + item("position", true, "Float") + "\n";
     x += "        </Geometry>\n";

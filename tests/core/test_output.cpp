@@ -228,7 +228,7 @@ TEST(Output, XdmfListsAllSnapshotsWithRelativePaths) {
   EXPECT_NE(x.find("<Xdmf Version=\"3.0\""), std::string::npos);
   EXPECT_NE(x.find("GridType=\"Collection\" CollectionType=\"Temporal\""), std::string::npos);
   EXPECT_EQ(count_of(x, "GridType=\"Uniform\""), 2u);
-  EXPECT_EQ(count_of(x, "TopologyType=\"Polyvertex\" NumberOfElements=\"10\""), 2u);
+  EXPECT_EQ(count_of(x, "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"10\" NodesPerElement=\"1\">"), 2u);
   EXPECT_EQ(count_of(x, "<Geometry GeometryType=\"XYZ\">"), 2u);
   EXPECT_NE(x.find("<Time Value=\"0\"/>"), std::string::npos);
   EXPECT_NE(x.find("<Time Value=\"0.125\"/>"), std::string::npos);
@@ -250,9 +250,10 @@ TEST(Output, XdmfListsAllSnapshotsWithRelativePaths) {
     EXPECT_NE(x.find(std::string("Dimensions=\"10\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">") + file +
                      ":/code<"),
               std::string::npos);
-    EXPECT_NE(x.find(std::string("Dimensions=\"10\" NumberType=\"UInt\" Precision=\"4\" Format=\"HDF\">") + file +
-                     ":/id<"),
-              std::string::npos);
+    // id serves twice: as the vertex connectivity of the topology and as an attribute.
+    EXPECT_EQ(count_of(x, std::string("Dimensions=\"10\" NumberType=\"UInt\" Precision=\"4\" Format=\"HDF\">") + file +
+                              ":/id<"),
+              2u);
   }
   EXPECT_EQ(count_of(x, "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"), 2u);
   for (const char* a : {"density", "pressure", "code", "id"})
@@ -260,7 +261,18 @@ TEST(Output, XdmfListsAllSnapshotsWithRelativePaths) {
         << a;
   // Relative paths only: the folder can be moved.
   EXPECT_EQ(x.find(tmp.path().string()), std::string::npos);
-  EXPECT_EQ(x.find(":/position") - x.find("snap_00000.h5"), std::string("snap_00000.h5").size());
+  std::size_t n_items = 0;
+  const std::string open_tag = "Format=\"HDF\">";
+  for (auto pos = x.find(open_tag); pos != std::string::npos; pos = x.find(open_tag, pos + 1)) {
+    const auto b = pos + open_tag.size();
+    const std::string ref = x.substr(b, x.find('<', b) - b);  // e.g. snap_00000.h5:/position
+    const auto colon = ref.find(":/");
+    ASSERT_NE(colon, std::string::npos) << ref;
+    EXPECT_EQ(ref.substr(0, colon).find('/'), std::string::npos) << "not a bare file name: " << ref;
+    EXPECT_TRUE(ref.rfind("snap_0000", 0) == 0) << ref;
+    ++n_items;
+  }
+  EXPECT_EQ(n_items, 2u * 7u);  // per grid: topology, geometry and five attributes
   EXPECT_FALSE(fs::exists(tmp.path() / "particles.xdmf.tmp"));
 }
 
