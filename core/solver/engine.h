@@ -18,6 +18,7 @@
 #include "core/kernels/cubic_spline.h"
 #include "core/kernels/wendland_c2.h"
 #include "core/neighbours/cell_grid.h"
+#include "core/neighbours/cell_list.h"
 #include "core/physics/eos_tait.h"
 #include "core/physics/interaction.h"
 #include "core/solver/engine_base.h"
@@ -26,40 +27,6 @@
 namespace breach {
 
 namespace passes {
-
-struct CellKeys {
-  GridView g;
-  const Real4* pos;
-  std::uint32_t* keys;
-  std::uint32_t* order;
-  BREACH_HD void operator()(int i) const {
-    const Real4 p = pos[i];
-    keys[i] = code_of(p) == kOut ? g.n_cells : cell_key(g, xyz(p));
-    order[i] = static_cast<std::uint32_t>(i);
-  }
-};
-
-// cell_start[c] = first sorted index with key >= c, for c in 0..n_cells.
-struct CellStart {
-  const std::uint32_t* keys;
-  std::uint32_t n_cells;
-  int n;
-  std::uint32_t* cell_start;
-  BREACH_HD void operator()(int i) const {
-    const std::int64_t prev = i == 0 ? -1 : std::int64_t(keys[i - 1]);
-    const std::int64_t cur = i == n ? std::int64_t(n_cells) : std::int64_t(keys[i]);
-    for (std::int64_t c = prev + 1; c <= cur && c <= std::int64_t(n_cells); ++c)
-      cell_start[c] = static_cast<std::uint32_t>(i);
-  }
-};
-
-template <class T>
-struct Gather {
-  const T* src;
-  const std::uint32_t* order;
-  T* dst;
-  BREACH_HD void operator()(int i) const { dst[i] = src[order[i]]; }
-};
 
 // |a|^2 and |v|^2 over fluid particles, for the time-step limits.
 struct DtTerms {
@@ -154,7 +121,7 @@ class Engine final : public EngineBase {
   using ForceFn = void (*)(Engine&);
 
   Engine(const SolverSetup& s, const ParticleSet& ps) : s_(s), n_(ps.size()) {
-    build_grid();
+    cells_.reset(s_.domain, s_.support, n_);
     std::vector<Real4> pos(n_), vr(n_, Real4{0, 0, 0, real(s.rho0)});
     std::vector<std::uint32_t> id(n_);
     for (std::size_t i = 0; i < n_; ++i) {
@@ -169,12 +136,9 @@ class Engine final : public EngineBase {
     visc_dt_.resize(n_);
     acc2_.resize(n_);
     vel2_.resize(n_);
-    keys_.resize(n_);
-    order_.resize(n_);
     tmp4_.resize(n_);
     tmp_u32_.resize(n_);
     flags_.resize(n_);
-    cell_start_.resize(std::size_t(grid_.n_cells) + 1);
     if (s_.integrator == IntegratorKind::verlet) vel_rho_prev_.resize(n_);
     else {
       pos0_.resize(n_);
@@ -198,7 +162,7 @@ class Engine final : public EngineBase {
 
   std::size_t bytes_per_particle() const override {
     std::size_t b = pos_.bytes() + vel_rho_.bytes() + id_.bytes() + ace_drho_.bytes() + visc_dt_.bytes() +
-                    acc2_.bytes() + vel2_.bytes() + keys_.bytes() + order_.bytes() + tmp4_.bytes() +
+                    acc2_.bytes() + vel2_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes();
     return n_ ? b / n_ : 0;
@@ -293,61 +257,15 @@ class Engine final : public EngineBase {
   WendlandC2 wendland() const { return WendlandC2::make(s_.h, s_.dim); }
   CubicSpline cubic() const { return CubicSpline::make(s_.h, s_.dim, s_.dp); }
 
-  GridView grid() const {
-    GridView g = grid_;
-    g.cell_start = cell_start_.data();
-    return g;
-  }
-
-  void build_grid() {
-    const double cell = s_.support;
-    GridView& g = grid_;
-    int n[3];
-    double edge[3];
-    for (int a = 0; a < 3; ++a) {
-      const double len = s_.domain.max[a] - s_.domain.min[a];
-      if (a == 1 && s_.dim == 2) {
-        n[a] = 1;
-        edge[a] = 1;
-        continue;
-      }
-      // Periodic axes tile the domain exactly; others get cells of edge 2h.
-      n[a] = std::max(1, s_.domain.periodic[a] ? int(std::floor(len / cell)) : int(std::ceil(len / cell)));
-      edge[a] = s_.domain.periodic[a] ? len / n[a] : cell;
-    }
-    const double total = double(n[0]) * n[1] * n[2];
-    if (total > 2.0e9)
-      throw std::runtime_error("the cell grid would need " + std::to_string(total) +
-                               " cells; shrink the domain or coarsen dp");
-    g.origin = Vec3{real(s_.domain.min[0]), real(s_.domain.min[1]), real(s_.domain.min[2])};
-    g.inv_cell = Vec3{real(1.0 / edge[0]), real(1.0 / edge[1]), real(1.0 / edge[2])};
-    g.nx = n[0];
-    g.ny = n[1];
-    g.nz = n[2];
-    g.periodic_x = s_.domain.periodic[0];
-    g.periodic_y = s_.domain.periodic[1];
-    g.periodic_z = s_.domain.periodic[2];
-    g.period = Vec3{real(s_.domain.max[0] - s_.domain.min[0]), real(s_.domain.max[1] - s_.domain.min[1]),
-                    real(s_.domain.max[2] - s_.domain.min[2])};
-    g.n_cells = static_cast<std::uint32_t>(total);
-    g.support2 = real(s_.support * s_.support);
-    g.cell_start = nullptr;
-  }
+  GridView grid() const { return cells_.view(); }
 
   // Neighbour search: key by cell, stable sort, permute the fields, cell ranges.
   void sort_particles() {
-    Exec::for_each(n_, passes::CellKeys{grid_, pos_.data(), keys_.data(), order_.data()});
-    Exec::sort_pairs(keys_.data(), order_.data(), n_, grid_.n_cells, sort_scratch_);
-    permute(pos_);
-    permute(vel_rho_);
-    if (vel_rho_prev_.size()) permute(vel_rho_prev_);
-    Exec::for_each(n_, passes::Gather<std::uint32_t>{id_.data(), order_.data(), tmp_u32_.data()});
-    id_.swap(tmp_u32_);
-    Exec::for_each(n_ + 1, passes::CellStart{keys_.data(), grid_.n_cells, int(n_), cell_start_.data()});
-  }
-  void permute(Buffer<Exec, Real4>& b) {
-    Exec::for_each(n_, passes::Gather<Real4>{b.data(), order_.data(), tmp4_.data()});
-    b.swap(tmp4_);
+    cells_.sort(pos_.data(), n_);
+    cells_.permute(pos_, tmp4_);
+    cells_.permute(vel_rho_, tmp4_);
+    if (vel_rho_prev_.size()) cells_.permute(vel_rho_prev_, tmp4_);
+    cells_.permute(id_, tmp_u32_);
   }
 
   void initial_density() {
@@ -367,7 +285,7 @@ class Engine final : public EngineBase {
     c.domain.lo = Vec3{real(d.min[0]), real(d.min[1]), real(d.min[2])};
     c.domain.hi = Vec3{real(d.max[0]), real(d.max[1]), real(d.max[2])};
     if (s_.dim == 2) c.domain.lo.y = c.domain.hi.y = 0;
-    c.domain.period = grid_.period;
+    c.domain.period = cells_.geometry().period;
     c.domain.periodic_x = d.periodic[0];
     c.domain.periodic_y = d.periodic[1];
     c.domain.periodic_z = d.periodic[2];
@@ -487,7 +405,7 @@ class Engine final : public EngineBase {
   // --- state --------------------------------------------------------------------------
   SolverSetup s_;
   std::size_t n_;
-  GridView grid_{};
+  CellList<Exec> cells_;
   double t_ = 0, dt_next_ = 0;
   long step_ = 0;
   int verlet_counter_ = 0;
@@ -495,10 +413,9 @@ class Engine final : public EngineBase {
   std::unique_ptr<BoundaryModule> boundary_;
   Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_;
   Buffer<Exec, real> visc_dt_, acc2_, vel2_;
-  Buffer<Exec, std::uint32_t> id_, keys_, order_, tmp_u32_, cell_start_;
+  Buffer<Exec, std::uint32_t> id_, tmp_u32_;
   Buffer<Exec, std::int32_t> flags_;
   Buffer<Exec, SpsTensor> sps_;
-  typename Exec::SortScratch sort_scratch_;
   typename Exec::ReduceScratch reduce_scratch_;
 };
 

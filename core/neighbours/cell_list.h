@@ -1,0 +1,130 @@
+// Breach: the cell list of one backend: keys, stable sort by cell, cell ranges. The engine
+// and the neighbour-search benchmark and tests share it.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "core/exec/buffer.h"
+#include "core/neighbours/cell_grid.h"
+#include "core/scene/scene.h"
+
+namespace breach {
+
+namespace passes {
+
+struct CellKeys {
+  GridView g;
+  const Real4* pos;
+  std::uint32_t* keys;
+  std::uint32_t* order;
+  BREACH_HD void operator()(int i) const {
+    const Real4 p = pos[i];
+    keys[i] = code_of(p) == kOut ? g.n_cells : cell_key(g, xyz(p));
+    order[i] = static_cast<std::uint32_t>(i);
+  }
+};
+
+// cell_start[c] = first sorted index with key >= c, for c in 0..n_cells.
+struct CellStart {
+  const std::uint32_t* keys;
+  std::uint32_t n_cells;
+  int n;
+  std::uint32_t* cell_start;
+  BREACH_HD void operator()(int i) const {
+    const std::int64_t prev = i == 0 ? -1 : std::int64_t(keys[i - 1]);
+    const std::int64_t cur = i == n ? std::int64_t(n_cells) : std::int64_t(keys[i]);
+    for (std::int64_t c = prev + 1; c <= cur && c <= std::int64_t(n_cells); ++c)
+      cell_start[c] = static_cast<std::uint32_t>(i);
+  }
+};
+
+template <class T>
+struct Gather {
+  const T* src;
+  const std::uint32_t* order;
+  T* dst;
+  BREACH_HD void operator()(int i) const { dst[i] = src[order[i]]; }
+};
+
+}  // namespace passes
+
+// Grid geometry for a domain: cells of edge >= support (2h); periodic axes are tiled exactly.
+inline GridView make_grid(const DomainSpec& d, double support) {
+  GridView g{};
+  int n[3];
+  double edge[3];
+  for (int a = 0; a < 3; ++a) {
+    const double len = d.max[a] - d.min[a];
+    if (a == 1 && d.dim == 2) {
+      n[a] = 1;
+      edge[a] = 1;
+      continue;
+    }
+    n[a] = std::max(1, d.periodic[a] ? int(std::floor(len / support)) : int(std::ceil(len / support)));
+    edge[a] = d.periodic[a] ? len / n[a] : support;
+  }
+  const double total = double(n[0]) * n[1] * n[2];
+  if (total > 2.0e9)
+    throw std::runtime_error("the cell grid would need " + std::to_string(total) +
+                             " cells; shrink the domain or coarsen dp");
+  g.origin = Vec3{real(d.min[0]), real(d.min[1]), real(d.min[2])};
+  g.inv_cell = Vec3{real(1.0 / edge[0]), real(1.0 / edge[1]), real(1.0 / edge[2])};
+  g.nx = n[0];
+  g.ny = n[1];
+  g.nz = n[2];
+  g.periodic_x = d.periodic[0];
+  g.periodic_y = d.periodic[1];
+  g.periodic_z = d.periodic[2];
+  g.period = Vec3{real(d.max[0] - d.min[0]), real(d.max[1] - d.min[1]), real(d.max[2] - d.min[2])};
+  g.n_cells = static_cast<std::uint32_t>(total);
+  g.support2 = real(support * support);
+  g.cell_start = nullptr;
+  return g;
+}
+
+template <class Exec>
+class CellList {
+ public:
+  CellList() = default;
+  CellList(const DomainSpec& d, double support, std::size_t n) { reset(d, support, n); }
+
+  void reset(const DomainSpec& d, double support, std::size_t n) {
+    grid_ = make_grid(d, support);
+    keys_.resize(n);
+    order_.resize(n);
+    cell_start_.resize(std::size_t(grid_.n_cells) + 1);
+  }
+
+  // Computes keys and the sorting permutation for `pos` (n particles) and the cell ranges
+  // of the sorted order. The caller gathers its fields with order() (see permute()).
+  void sort(const Real4* pos, std::size_t n) {
+    Exec::for_each(n, passes::CellKeys{grid_, pos, keys_.data(), order_.data()});
+    Exec::sort_pairs(keys_.data(), order_.data(), n, grid_.n_cells, scratch_);
+    Exec::for_each(n + 1, passes::CellStart{keys_.data(), grid_.n_cells, int(n), cell_start_.data()});
+  }
+  template <class T>
+  void permute(Buffer<Exec, T>& field, Buffer<Exec, T>& tmp) const {
+    tmp.resize(field.size());
+    Exec::for_each(field.size(), passes::Gather<T>{field.data(), order_.data(), tmp.data()});
+    field.swap(tmp);
+  }
+
+  GridView view() const {
+    GridView g = grid_;
+    g.cell_start = cell_start_.data();
+    return g;
+  }
+  const GridView& geometry() const { return grid_; }
+  const std::uint32_t* order() const { return order_.data(); }
+  std::size_t bytes() const { return keys_.bytes() + order_.bytes(); }
+
+ private:
+  GridView grid_{};
+  Buffer<Exec, std::uint32_t> keys_, order_, cell_start_;
+  typename Exec::SortScratch scratch_;
+};
+
+}  // namespace breach
