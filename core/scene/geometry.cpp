@@ -239,7 +239,34 @@ std::vector<char> first_of_coincident(const std::vector<Vec3d>& pts, double dp, 
 
 }  // namespace
 
-ParticleSet build_particles(const Scene& scene) {
+namespace {
+// Boxes in a scene are surfaces (cell semantics, see geometry.h); the generators below work
+// on node boxes. Grow (d > 0) or shrink (d < 0) a box by d on every active axis.
+Shape grown(const Shape& s, double d, int dim) {
+  Shape g = s;
+  for (int a = 0; a < 3; ++a) {
+    if (dim == 2 && a == 1) continue;
+    g.min[a] -= d;
+    g.max[a] += d;
+  }
+  return g;
+}
+}  // namespace
+
+ParticleSet build_particles(const Scene& scene_in) {
+  // Cell semantics: the lattice of mesh nodes is anchored half a spacing inside the domain.
+  Scene scene = scene_in;
+  for (int a = 0; a < 3; ++a)
+    if (!(scene.domain.dim == 2 && a == 1)) scene.domain.min[a] += 0.5 * scene.run.dp;
+  for (auto& f : scene.fluids)
+    if (f.shape.kind == ShapeKind::box) f.shape = grown(f.shape, -0.5 * scene.run.dp, scene.domain.dim);
+  for (auto& w : scene.walls)
+    if (w.shape.kind == ShapeKind::box)
+      w.shape = grown(w.shape, (w.side == "outside" ? 0.5 : -0.5) * scene.run.dp, scene.domain.dim);
+  return build_particles_on_nodes(scene);
+}
+
+ParticleSet build_particles_on_nodes(const Scene& scene) {
   const double dp = scene.run.dp;
   const int dim = scene.domain.dim;
   if (!(dp > 0) || !std::isfinite(dp)) fail(scene, "run.dp", "dp must be a positive number");

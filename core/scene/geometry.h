@@ -1,6 +1,17 @@
 // Breach: turn the geometry blocks of a checked scene into particles on a lattice.
 //
-// Semantics of build_particles (dp = scene.run.dp, dim = scene.domain.dim, eps = 1e-6*dp):
+// Scene boxes are SURFACES, with cell semantics: a particle stands for a cell of edge dp.
+//  * A fluid box [min, max] (or a solid wall box) is filled with the cell centres
+//    min + (i + 1/2) dp: a box of length k dp holds k particles per axis.
+//  * A wall box with side "outside" has its first layer dp/2 outside the box faces and
+//    further layers dp apart outward; side "inside" the first layer dp/2 inside.
+//  So the wall surface lies midway between the first wall layer and the first fluid layer,
+//  fluid and wall particles are dp apart, and a scene keeps its geometry when dp changes
+//  (--set run.dp=...). The mesh lattice is anchored at domain.min + dp/2.
+// build_particles converts these surfaces to node boxes and calls build_particles_on_nodes,
+// whose semantics (on node boxes) follow:
+//
+// Semantics of build_particles_on_nodes (dp = scene.run.dp, dim = scene.domain.dim, eps = 1e-6*dp):
 //
 //  * 2D: every particle has y = 0; boxes are treated as their x-z section (y ignored),
 //    meshes are cut by the plane y = 0 (inside tests are done in 3D on that plane,
@@ -67,5 +78,8 @@ struct ParticleSet {
 // domain minimum (meshes). A node claimed by a wall is never also fluid (walls win).
 // Throws SceneError for a missing or unreadable mesh, naming the file and the block.
 ParticleSet build_particles(const Scene& scene);
+// The same on node boxes (the lattice semantics below); tests and tools that place nodes
+// exactly use it.
+ParticleSet build_particles_on_nodes(const Scene& scene);
 
 }  // namespace breach

@@ -170,7 +170,7 @@ bool strictly_inside(const Vec3d& p, const Shape& b, double eps, int dim = 3) {
 TEST(Geometry, FluidBox3D) {
   Scene s = make_scene(3, 0.1);
   s.fluids.push_back({box({0, 0, 0}, {1, 0.5, 0.5})});
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   // 11 x 6 x 6 nodes.
   EXPECT_EQ(ps.size(), 396u);
   EXPECT_EQ(ps.n_fluid, 396u);
@@ -184,13 +184,13 @@ TEST(Geometry, FluidBoxNotMultipleOfDp) {
   Scene s = make_scene(3, 0.1);
   s.fluids.push_back({box({0, 0, 0}, {0.25, 0.1, 0.1})});
   // floor(2.5 + 1e-6) + 1 = 3 nodes in x, 2 in y and z.
-  EXPECT_EQ(build_particles(s).n_fluid, 12u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_fluid, 12u);
 }
 
 TEST(Geometry, FluidBox2D) {
   Scene s = make_scene(2, 0.1);
   s.fluids.push_back({box({0, 7, 0}, {1, 9, 0.5})});  // y ignored in 2D
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   // 11 x 6 nodes in the x-z plane.
   EXPECT_EQ(ps.n_fluid, 66u);
   for (const Vec3d& p : ps.position) EXPECT_EQ(p[1], 0.0);
@@ -206,7 +206,7 @@ TEST(Geometry, OpenTopTankTwoLayers) {
   Scene s = make_scene(3, 0.1);
   const Shape b = box({0, 0, 0}, {1, 0.5, 0.5});
   s.walls.push_back(wall(b, 2, "outside", {"+z"}));
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   EXPECT_EQ(ps.size(), 548u);
   EXPECT_EQ(ps.n_wall, 548u);
   EXPECT_EQ(ps.n_fluid, 0u);
@@ -235,7 +235,7 @@ TEST(Geometry, OpenTopTankThreeLayers) {
   Scene s = make_scene(3, 0.1);
   const Shape b = box({0, 0, 0}, {1, 0.5, 0.5});
   s.walls.push_back(wall(b, 3, "outside", {"+z"}));
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   EXPECT_EQ(ps.n_wall, 1020u);
   for (const Vec3d& p : ps.position) {
     EXPECT_FALSE(strictly_inside(p, b, 1e-9));
@@ -249,7 +249,7 @@ TEST(Geometry, OpenTopTank2D) {
   // -> 68; top row z = 0.6 (13) and lid (9) dropped: 46. By rows: 2 x 13 + 5 x 4 = 46.
   Scene s = make_scene(2, 0.1);
   s.walls.push_back(wall(box({0, 0, 0}, {1, 0, 0.5}), 2, "outside", {"+z", "+y"}));
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   EXPECT_EQ(ps.n_wall, 46u);
   for (const Vec3d& p : ps.position) EXPECT_EQ(p[1], 0.0);
 }
@@ -258,7 +258,7 @@ TEST(Geometry, ClosedShellCornersFilled) {
   Scene s = make_scene(3, 0.1);
   const Shape b = box({0, 0, 0}, {0.3, 0.3, 0.3});
   s.walls.push_back(wall(b, 2, "outside"));
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   // 6^3 lattice minus 2^3 strictly inside.
   EXPECT_EQ(ps.n_wall, 216u - 8u);
   for (double x : {-0.1, 0.4})
@@ -272,22 +272,22 @@ TEST(Geometry, InsideAndSolidBoxWalls) {
   Scene s = make_scene(3, 0.1);
   // 5^3 nodes; inside 2 layers keeps all but the centre node.
   s.walls.push_back(wall(box({0, 0, 0}, {0.4, 0.4, 0.4}), 2, "inside"));
-  EXPECT_EQ(build_particles(s).n_wall, 124u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_wall, 124u);
   s.walls[0].layers = 1;
-  EXPECT_EQ(build_particles(s).n_wall, 125u - 27u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_wall, 125u - 27u);
   s.walls[0].side = "solid";
-  EXPECT_EQ(build_particles(s).n_wall, 125u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_wall, 125u);
   // Inside, open top: the top-face rows that are not near another face disappear.
   s.walls[0].side = "inside";
   s.walls[0].open_faces = {"+z"};
-  EXPECT_EQ(build_particles(s).n_wall, 125u - 27u - 9u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_wall, 125u - 27u - 9u);
 }
 
 TEST(Geometry, WallsWinOverFluid) {
   Scene s = make_scene(3, 0.1);
   s.fluids.push_back({box({0, 0, 0}, {1, 0.5, 0.5})});
   s.walls.push_back(wall(box({0, 0, 0}, {1, 0.5, 0.5}), 2, "outside", {"+z"}));
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   // Fluid nodes on the bottom and side faces coincide with wall nodes and go; the top row
   // (no lid) stays: 9 x 4 x 5 = 180.
   EXPECT_EQ(ps.n_fluid, 180u);
@@ -310,13 +310,13 @@ TEST(Geometry, WallsWinOffsetLattice) {
   // goes; nodes with all coordinates in {0.12, 0.22, 0.32} stay: 3^3.
   s.fluids.push_back({box({0.02, 0.02, 0.02}, {0.32, 0.32, 0.32})});
   s.walls.push_back(wall(box({0, 0, 0}, {1, 1, 1}), 1, "outside"));
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   EXPECT_EQ(ps.n_fluid, 3u * 3u * 3u);
   for (const Vec3d& p : of_code(ps, true)) EXPECT_GT(p[0], 0.1);
   // Shifted by 0.03 (distance sqrt(3) * 0.03 = 0.052 > dp/2) nothing goes: walls win by
   // particle distance, not by distance to the wall plane.
   s.fluids[0] = {box({0.03, 0.03, 0.03}, {0.33, 0.33, 0.33})};
-  EXPECT_EQ(build_particles(s).n_fluid, 4u * 4u * 4u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_fluid, 4u * 4u * 4u);
 }
 
 TEST(Geometry, DuplicateWallsRemoved) {
@@ -325,7 +325,7 @@ TEST(Geometry, DuplicateWallsRemoved) {
   s.walls.push_back(wall(box({0, 0, 0}, {0.2, 0.1, 0.1}), 1, "solid"));
   s.walls.push_back(wall(box({0.2, 0, 0}, {0.4, 0.1, 0.1}), 1, "solid", {}, "gate"));
   s.bodies.push_back({"gate", {}});
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   EXPECT_EQ(ps.size(), 20u);
   EXPECT_EQ(ps.n_wall, 12u);  // the first block keeps the shared plane
   EXPECT_EQ(ps.n_body, 8u);
@@ -334,7 +334,7 @@ TEST(Geometry, DuplicateWallsRemoved) {
   s.bodies.clear();
   s.fluids.push_back({box({0, 0, 0}, {0.2, 0.1, 0.1})});
   s.fluids.push_back({box({0, 0, 0}, {0.2, 0.1, 0.1})});
-  EXPECT_EQ(build_particles(s).n_fluid, 12u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_fluid, 12u);
 }
 
 TEST(Geometry, BodyCodes) {
@@ -344,7 +344,7 @@ TEST(Geometry, BodyCodes) {
   s.walls.push_back(wall(box({0, 0, 0}, {0.1, 0.1, 0.1}), 1, "solid"));
   s.walls.push_back(wall(box({1, 1, 1}, {1.1, 1.1, 1.1}), 1, "solid", {}, "paddle"));
   s.walls.push_back(wall(box({-0.5, -0.5, -0.5}, {-0.4, -0.4, -0.4}), 1, "solid", {}, "gate"));
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   ASSERT_EQ(ps.body_names.size(), 2u);
   EXPECT_EQ(ps.body_names[0], "gate");
   EXPECT_EQ(ps.body_names[1], "paddle");
@@ -357,7 +357,7 @@ TEST(Geometry, BodyCodes) {
 
   s.walls[0].body = "nope";
   try {
-    build_particles(s);
+    build_particles_on_nodes(s);
     FAIL() << "expected SceneError";
   } catch (const SceneError& e) {
     EXPECT_EQ(e.key(), "wall[0].body");
@@ -367,24 +367,24 @@ TEST(Geometry, BodyCodes) {
 TEST(Geometry, BadWallSettings) {
   Scene s = make_scene(3, 0.1);
   s.walls.push_back(wall(box({0, 0, 0}, {1, 1, 1}), 0, "outside"));
-  EXPECT_THROW(build_particles(s), SceneError);
+  EXPECT_THROW(build_particles_on_nodes(s), SceneError);
   s.walls[0].layers = 2;
   s.walls[0].side = "around";
-  EXPECT_THROW(build_particles(s), SceneError);
+  EXPECT_THROW(build_particles_on_nodes(s), SceneError);
   s.walls[0].side = "outside";
   s.walls[0].open_faces = {"top"};
-  EXPECT_THROW(build_particles(s), SceneError);
+  EXPECT_THROW(build_particles_on_nodes(s), SceneError);
   s.walls[0].open_faces = {"-x"};
-  EXPECT_NO_THROW(build_particles(s));
+  EXPECT_NO_THROW(build_particles_on_nodes(s));
 }
 
 void expect_mesh_fluid_equals_box(const std::string& file) {
   Scene s = make_scene(3, 0.1);
   s.domain.min = {-0.3, -0.3, -0.3};  // box corners 0.2, 0.6 are on this lattice
   s.fluids.push_back({mesh(file, 0.4, {0.2, 0.2, 0.2})});
-  const ParticleSet pm = build_particles(s);
+  const ParticleSet pm = build_particles_on_nodes(s);
   s.fluids[0] = {box({0.2, 0.2, 0.2}, {0.6, 0.6, 0.6})};
-  const ParticleSet pb = build_particles(s);
+  const ParticleSet pb = build_particles_on_nodes(s);
   EXPECT_EQ(pb.n_fluid, 125u);
   EXPECT_EQ(pm.n_fluid, pb.n_fluid) << file;
   EXPECT_EQ(keys(pm.position, 0.1), keys(pb.position, 0.1)) << file;
@@ -403,15 +403,15 @@ TEST(Geometry, MeshPathRelativeToSceneDirectory) {
   Scene s = make_scene(3, 0.1);
   s.directory = temp_dir().string();
   s.fluids.push_back({mesh("rel_cube.off", 0.4, {0.2, 0.2, 0.2})});
-  EXPECT_EQ(build_particles(s).n_fluid, 125u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_fluid, 125u);
 }
 
 TEST(Geometry, CubeMesh2DSection) {
   Scene s = make_scene(2, 0.1);
   s.fluids.push_back({mesh(write_cube_off("cube2d.off"), 0.4, {0.2, -0.2, 0.2})});
-  const ParticleSet pm = build_particles(s);
+  const ParticleSet pm = build_particles_on_nodes(s);
   s.fluids[0] = {box({0.2, 0, 0.2}, {0.6, 0, 0.6})};
-  const ParticleSet pb = build_particles(s);
+  const ParticleSet pb = build_particles_on_nodes(s);
   EXPECT_EQ(pb.n_fluid, 25u);
   EXPECT_EQ(keys(pm.position, 0.1), keys(pb.position, 0.1));
   for (const Vec3d& p : pm.position) EXPECT_EQ(p[1], 0.0);
@@ -421,25 +421,25 @@ TEST(Geometry, MeshWalls) {
   const std::string file = write_cube_off("cube_wall.off");
   Scene s = make_scene(3, 0.1);
   s.walls.push_back(wall(mesh(file, 0.4, {0.2, 0.2, 0.2}), 2, "outside"));
-  const ParticleSet out = build_particles(s);
+  const ParticleSet out = build_particles_on_nodes(s);
   // Like the closed 2-layer box shell (7^3 - 3^3 = 316) but without the 8 outer corner
   // nodes, which lie sqrt(3) dp > 1.5 dp from the surface.
   EXPECT_EQ(out.n_wall, 316u - 8u);
   EXPECT_FALSE(has_node(out.position, {0.1, 0.1, 0.1}, 1e-6));
   EXPECT_TRUE(has_node(out.position, {0.1, 0.1, 0.2}, 1e-6));
   s.walls[0].side = "inside";
-  EXPECT_EQ(build_particles(s).n_wall, 124u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_wall, 124u);
   s.walls[0].side = "solid";
-  EXPECT_EQ(build_particles(s).n_wall, 125u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_wall, 125u);
   s.walls[0].open_faces = {"+z"};
-  EXPECT_THROW(build_particles(s), SceneError);
+  EXPECT_THROW(build_particles_on_nodes(s), SceneError);
 }
 
 TEST(Geometry, OpenMeshIsAnError) {
   Scene s = make_scene(3, 0.1);
   s.fluids.push_back({mesh(write_cube_off("open_cube.off", 5))});  // last face missing
   try {
-    build_particles(s);
+    build_particles_on_nodes(s);
     FAIL() << "expected SceneError";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("not closed"), std::string::npos) << e.what();
@@ -449,7 +449,7 @@ TEST(Geometry, OpenMeshIsAnError) {
   s.fluids.clear();
   s.walls.push_back(wall(mesh(write_cube_off("open_cube2.off", 5)), 2, "outside"));
   try {
-    build_particles(s);
+    build_particles_on_nodes(s);
     FAIL() << "expected SceneError";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("not closed"), std::string::npos) << e.what();
@@ -472,7 +472,7 @@ TEST(Geometry, InconsistentOrientationIsAnError) {
   Scene s = make_scene(3, 0.1);
   s.fluids.push_back({mesh(p.string())});
   try {
-    build_particles(s);
+    build_particles_on_nodes(s);
     FAIL() << "expected SceneError";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("consistently oriented"), std::string::npos) << e.what();
@@ -482,11 +482,11 @@ TEST(Geometry, InconsistentOrientationIsAnError) {
 TEST(Geometry, MissingOrUnreadableMeshIsAnError) {
   Scene s = make_scene(3, 0.1);
   s.fluids.push_back({mesh((temp_dir() / "no_such_file.stl").string())});
-  EXPECT_THROW(build_particles(s), SceneError);
+  EXPECT_THROW(build_particles_on_nodes(s), SceneError);
   const fs::path junk = temp_dir() / "junk.off";
   std::ofstream(junk) << "this is not a mesh\n";
   s.fluids[0] = {mesh(junk.string())};
-  EXPECT_THROW(build_particles(s), SceneError);
+  EXPECT_THROW(build_particles_on_nodes(s), SceneError);
 }
 
 TEST(Geometry, ExampleObstacleMesh) {
@@ -496,10 +496,10 @@ TEST(Geometry, ExampleObstacleMesh) {
   s.domain.min = {0, 0, 0};
   s.directory = std::string(BREACH_SOURCE_DIR) + "/cases/geometry";
   s.fluids.push_back({mesh("obstacle_box.off", 1.0, {0.2, 0.2, 0.2})});
-  EXPECT_EQ(build_particles(s).n_fluid, 216u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_fluid, 216u);
   s.fluids.clear();
   s.walls.push_back(wall(mesh("obstacle_box.off", 1.0, {0.2, 0.2, 0.2}), 1, "inside"));
-  EXPECT_EQ(build_particles(s).n_wall, 216u - 64u);
+  EXPECT_EQ(build_particles_on_nodes(s).n_wall, 216u - 64u);
 }
 
 TEST(Geometry, TwoMillionNodesInSeconds) {
@@ -509,14 +509,14 @@ TEST(Geometry, TwoMillionNodesInSeconds) {
   s.fluids.push_back({box({0, 0, 0}, {1.3, 1.2, 1.3})});
   s.walls.push_back(wall(box({0, 0, 0}, {1.3, 1.2, 1.3}), 2, "outside", {"+z"}));
   auto t0 = std::chrono::steady_clock::now();
-  const ParticleSet ps = build_particles(s);
+  const ParticleSet ps = build_particles_on_nodes(s);
   const double t_box = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(ps.n_fluid, 129u * 119u * 130u);
   // The same fluid from a cube mesh.
   s.walls.clear();
   s.fluids[0] = {mesh(write_cube_off("big_cube.off"), 1.3)};
   t0 = std::chrono::steady_clock::now();
-  const ParticleSet pm = build_particles(s);
+  const ParticleSet pm = build_particles_on_nodes(s);
   const double t_mesh = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(pm.n_fluid, 131u * 131u * 131u);
   std::printf("box+tank %.2f s (%zu particles), mesh %.2f s (%zu particles)\n", t_box, ps.size(),
