@@ -1,0 +1,50 @@
+// Breach: scene-file names of the enumerations in scene.h (the strings of cases/README.md).
+#include "core/scene/scene.h"
+
+namespace breach {
+
+const char* to_string(KernelKind k) {
+  switch (k) {
+    case KernelKind::wendland: return "wendland";
+    case KernelKind::cubic: return "cubic";
+  }
+  return "?";
+}
+
+const char* to_string(ViscosityKind k) {
+  switch (k) {
+    case ViscosityKind::artificial: return "artificial";
+    case ViscosityKind::laminar: return "laminar";
+    case ViscosityKind::laminar_sps: return "laminar+sps";
+  }
+  return "?";
+}
+
+const char* to_string(DensityDiffusionKind k) {
+  switch (k) {
+    case DensityDiffusionKind::none: return "none";
+    case DensityDiffusionKind::molteni: return "molteni";
+    case DensityDiffusionKind::fourtakas: return "fourtakas";
+    case DensityDiffusionKind::fourtakas_full: return "fourtakas-full";
+  }
+  return "?";
+}
+
+const char* to_string(IntegratorKind k) {
+  switch (k) {
+    case IntegratorKind::verlet: return "verlet";
+    case IntegratorKind::symplectic: return "symplectic";
+  }
+  return "?";
+}
+
+const char* to_string(ProbeKind k) {
+  switch (k) {
+    case ProbeKind::front: return "front";
+    case ProbeKind::height: return "height";
+    case ProbeKind::pressure: return "pressure";
+  }
+  return "?";
+}
+
+}  // namespace breach
