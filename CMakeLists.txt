@@ -37,6 +37,7 @@ if(BREACH_CUDA STREQUAL "ON" OR BREACH_CUDA STREQUAL "AUTO")
     message(FATAL_ERROR "BREACH_CUDA=ON but no CUDA compiler (nvcc) was found")
   endif()
 endif()
+set(BREACH_HAVE_CUDA ${BREACH_HAVE_CUDA} CACHE INTERNAL "CUDA backend built")
 message(STATUS "Breach: CUDA backend ${BREACH_HAVE_CUDA}")
 
 # ---------------------------------------------------------------------------

@@ -27,7 +27,10 @@ class SceneError : public std::runtime_error {
  private:
   static std::string format(const std::string& f, int l, const std::string& k, const std::string& w) {
     std::string s = f;
-    if (l > 0) s += ":" + std::to_string(l);
+    if (l > 0) {
+      s += ':';
+      s += std::to_string(l);
+    }
     s += ": ";
     if (!k.empty()) s += "key '" + k + "': ";
     return s + w;
@@ -62,7 +65,7 @@ struct Shape {
 
 struct FluidBlock {
   Shape shape;                            // lattice nodes inside the shape become fluid
-  std::string material = "fluid";
+  std::string material = "water";
 };
 
 // Wall particles: `layers` lattice layers on and behind the shape's surface.
@@ -90,7 +93,7 @@ struct BodySpec {
 };
 
 struct MaterialSpec {
-  std::string name = "fluid";
+  std::string name = "water";
   double density = 1000.0;                // rho0, kg/m^3
   double viscosity = 1.0e-3;              // dynamic viscosity mu, Pa s (laminar term uses mu/rho0)
   std::string rheology = "newtonian";    // only "newtonian" until the rheology issue lands

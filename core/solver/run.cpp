@@ -114,9 +114,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   long clamped = 0;
   double last_snap = -1;
   const double eps = 1e-12;
+  double last_observe = -1;
   auto observe = [&](bool force) {
     if (force || engine->time() >= next_probe - eps) {
       for (auto& o : observers) o->observe(*engine);
+      last_observe = engine->time();
       while (next_probe <= engine->time() + eps) next_probe += scene.output.probe_interval;
     }
     if (snaps && (force || engine->time() >= next_snap - eps)) {
@@ -145,7 +147,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   res.steps = engine->steps();
   res.time = engine->time();
   if (res.completed) {
-    // The final state is always written, whatever the snapshot interval.
+    // The final state is always observed and written, whatever the intervals.
+    if (last_observe < engine->time())
+      for (auto& o : observers) o->observe(*engine);
     if (snaps && last_snap < engine->time()) snaps->write(engine->snapshot());
   }
   res.particles_out = engine->count_out();

@@ -1,0 +1,104 @@
+// Google Benchmark cases for the passes of a step, on the CPU backend (the CUDA figures come
+// from `breach run` summaries on the GPU; see README.md). Particle counts scale with the
+// argument; items processed = particles, so the report shows particles per second.
+//   build/tests/benchmarks/breach_benchmarks --benchmark_filter=Neighbour
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "core/exec/exec_cpu.h"
+#include "core/neighbours/cell_list.h"
+#include "core/scene/geometry.h"
+#include "core/scene/scene_reader.h"
+#include "core/solver/engine_base.h"
+#include "core/solver/setup.h"
+
+namespace breach {
+namespace {
+
+// A lattice block of fluid of n^3 particles at spacing dp, jittered, as a dam-break column.
+std::vector<Real4> block(int n, double dp) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-0.05 * dp, 0.05 * dp);
+  std::vector<Real4> p;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        p.push_back(Real4{real((i + 0.5) * dp + u(rng)), real((j + 0.5) * dp + u(rng)), real((k + 0.5) * dp + u(rng)),
+                          code_as_real(kFluid)});
+  return p;
+}
+
+struct CountNeighbours {
+  GridView g;
+  const Real4* pos;
+  int* count;
+  BREACH_HD void operator()(int i) const {
+    int c = 0;
+    for_each_neighbour(g, pos, xyz(pos[i]), [&](int, Vec3, real) { ++c; });
+    count[i] = c;
+  }
+};
+
+void BM_NeighbourSort(benchmark::State& state) {
+  const int n = int(state.range(0));
+  const double dp = 0.01, h = std::sqrt(3.0) * dp;
+  DomainSpec d;
+  d.min = {0, 0, 0};
+  d.max = {n * dp, n * dp, n * dp};
+  auto host = block(n, dp);
+  Buffer<CpuExec, Real4> pos, tmp;
+  pos.upload(host);
+  CellList<CpuExec> cells(d, 2 * h, host.size());
+  for (auto _ : state) {
+    cells.sort(pos.data(), host.size());
+    cells.permute(pos, tmp);
+  }
+  state.SetItemsProcessed(state.iterations() * int64_t(host.size()));
+}
+BENCHMARK(BM_NeighbourSort)->Arg(20)->Arg(40)->Arg(60)->Unit(benchmark::kMillisecond);
+
+void BM_NeighbourQuery(benchmark::State& state) {
+  const int n = int(state.range(0));
+  const double dp = 0.01, h = std::sqrt(3.0) * dp;
+  DomainSpec d;
+  d.min = {0, 0, 0};
+  d.max = {n * dp, n * dp, n * dp};
+  auto host = block(n, dp);
+  Buffer<CpuExec, Real4> pos, tmp;
+  pos.upload(host);
+  Buffer<CpuExec, int> count(host.size());
+  CellList<CpuExec> cells(d, 2 * h, host.size());
+  cells.sort(pos.data(), host.size());
+  cells.permute(pos, tmp);
+  for (auto _ : state) {
+    CpuExec::for_each(host.size(), CountNeighbours{cells.view(), pos.data(), count.data()});
+    benchmark::DoNotOptimize(count.data());
+  }
+  state.SetItemsProcessed(state.iterations() * int64_t(host.size()));
+  state.counters["neighbours"] = double(count.download()[host.size() / 2]);
+}
+BENCHMARK(BM_NeighbourQuery)->Arg(20)->Arg(40)->Arg(60)->Unit(benchmark::kMillisecond);
+
+// One full step (sort + interaction passes + update) of the 3D gate dam break, per
+// configuration; the interaction pass dominates. Arg: dp in mm.
+void BM_GateStep(benchmark::State& state, std::vector<std::string> sets) {
+  sets.push_back("run.dp=" + std::to_string(state.range(0) / 1000.0));
+  const Scene scene = read_scene(std::string(BREACH_SOURCE_DIR) + "/cases/gate3d_water.toml", sets);
+  const ParticleSet ps = build_particles(scene);
+  const SolverSetup setup = make_setup(scene, ps);
+  auto engine = make_engine("cpu", setup, ps);
+  for (auto _ : state) engine->step();
+  state.SetItemsProcessed(state.iterations() * int64_t(ps.size()));
+  state.counters["particles"] = double(ps.size());
+}
+BENCHMARK_CAPTURE(BM_GateStep, symplectic_artificial_fourtakas, std::vector<std::string>{})
+    ->Arg(20)->Arg(12)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GateStep, verlet_artificial_noddt,
+                  std::vector<std::string>{"physics.integrator=verlet", "physics.density_diffusion=none"})
+    ->Arg(20)->Arg(12)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_GateStep, symplectic_laminar_sps, std::vector<std::string>{"physics.viscosity=laminar+sps"})
+    ->Arg(20)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace breach

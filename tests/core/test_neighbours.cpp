@@ -1,0 +1,87 @@
+// Neighbour search: the cell list finds exactly the brute-force neighbour set, with and
+// without periodic axes, in 2D and 3D, and the sort is a permutation.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "core/exec/exec_cpu.h"
+#include "core/neighbours/cell_list.h"
+
+namespace breach {
+namespace {
+
+struct Case {
+  int dim;
+  std::array<bool, 3> periodic;
+};
+
+void check_against_brute_force(const Case& c) {
+  DomainSpec d;
+  d.dim = c.dim;
+  d.min = {0, 0, 0};
+  d.max = {1.0, c.dim == 3 ? 0.6 : 0.0, 0.5};
+  d.periodic = c.periodic;
+  const double support = 0.09;
+  const int n = c.dim == 3 ? 4000 : 1500;
+  std::mt19937 rng(42 + c.dim);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Real4> host(n);
+  for (auto& p : host) {
+    p = Real4{real(d.min[0] + u(rng) * (d.max[0] - d.min[0])),
+              c.dim == 3 ? real(d.min[1] + u(rng) * (d.max[1] - d.min[1])) : real(0),
+              real(d.min[2] + u(rng) * (d.max[2] - d.min[2])), code_as_real(kFluid)};
+  }
+  host[7].w = code_as_real(kOut);  // an out particle is never a neighbour
+  Buffer<CpuExec, Real4> pos, tmp;
+  pos.upload(host);
+  CellList<CpuExec> cells(d, support, n);
+  cells.sort(pos.data(), n);
+  cells.permute(pos, tmp);
+  const auto sorted = pos.download();
+  // A permutation of the input.
+  std::vector<std::uint32_t> order(cells.order(), cells.order() + n);
+  std::sort(order.begin(), order.end());
+  for (int i = 0; i < n; ++i) ASSERT_EQ(order[i], std::uint32_t(i));
+
+  const GridView g = cells.view();
+  const double period[3] = {d.max[0] - d.min[0], d.max[1] - d.min[1], d.max[2] - d.min[2]};
+  long pairs = 0;
+  for (int i = 0; i < n; ++i) {
+    if (code_of(sorted[i]) == kOut) continue;
+    std::set<int> found;
+    for_each_neighbour(g, sorted.data(), xyz(sorted[i]), [&](int j, Vec3 r, real r2) {
+      EXPECT_NEAR(norm2(r), r2, 1e-7);
+      found.insert(j);
+    });
+    std::set<int> expect;
+    for (int j = 0; j < n; ++j) {
+      if (code_of(sorted[j]) == kOut) continue;
+      double dd[3] = {double(sorted[i].x) - sorted[j].x, double(sorted[i].y) - sorted[j].y,
+                      double(sorted[i].z) - sorted[j].z};
+      for (int a = 0; a < 3; ++a)
+        if (d.periodic[a]) dd[a] -= period[a] * std::round(dd[a] / period[a]);
+      const double r2 = dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2];
+      // Skip pairs within float rounding of the support edge.
+      if (std::abs(r2 - support * support) < 1e-6) {
+        if (found.count(j)) expect.insert(j);
+        continue;
+      }
+      if (r2 <= support * support && r2 >= 1e-18) expect.insert(j);
+    }
+    ASSERT_EQ(found, expect) << "particle " << i;
+    pairs += long(found.size());
+  }
+  EXPECT_GT(pairs, n);  // the test exercised real neighbour sets
+}
+
+TEST(Neighbours, CellListMatchesBruteForce3D) { check_against_brute_force({3, {false, false, false}}); }
+TEST(Neighbours, CellListMatchesBruteForce2D) { check_against_brute_force({2, {false, false, false}}); }
+TEST(Neighbours, PeriodicX3D) { check_against_brute_force({3, {true, false, false}}); }
+TEST(Neighbours, PeriodicXZ2D) { check_against_brute_force({2, {true, false, true}}); }
+TEST(Neighbours, PeriodicAll3D) { check_against_brute_force({3, {true, true, true}}); }
+
+}  // namespace
+}  // namespace breach

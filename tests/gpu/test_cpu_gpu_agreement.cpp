@@ -1,0 +1,107 @@
+// CPU-GPU agreement (label gpu): the same scene on both backends, field by field, after
+// 200 steps with a fixed time step (so both take the same steps), for several effect sets.
+// Skipped where no CUDA device is present.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/scene/geometry.h"
+#include "core/scene/scene_reader.h"
+#include "core/solver/engine_base.h"
+#include "core/solver/setup.h"
+#include "tests/support/run_helpers.h"
+#include "validation/reference_series.h"
+
+namespace breach {
+namespace {
+
+struct Diff {
+  double pos = 0, vel = 0, rho = 0, vmax = 0;
+};
+
+Diff run_both(const std::vector<std::string>& sets, int steps) {
+  const Scene scene = read_scene(testing::case_path("gate3d_water.toml"), sets);
+  const ParticleSet ps = build_particles(scene);
+  const SolverSetup setup = make_setup(scene, ps);
+  auto cpu = make_engine("cpu", setup, ps);
+  auto gpu = make_engine("cuda", setup, ps);
+  for (int k = 0; k < steps; ++k) {
+    cpu->step();
+    gpu->step();
+  }
+  EXPECT_NEAR(cpu->time(), gpu->time(), 1e-12);
+  const HostSnapshot a = cpu->snapshot(), b = gpu->snapshot();
+  Diff d;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.code[i], b.code[i]) << "particle " << i;
+    const auto &pa = a.position[i], &pb = b.position[i];
+    const auto &va = a.velocity_density[i], &vb = b.velocity_density[i];
+    d.pos = std::max(d.pos, double(std::max({std::abs(pa.x - pb.x), std::abs(pa.y - pb.y), std::abs(pa.z - pb.z)})));
+    d.vel = std::max(d.vel, double(std::max({std::abs(va.x - vb.x), std::abs(va.y - vb.y), std::abs(va.z - vb.z)})));
+    d.rho = std::max(d.rho, double(std::abs(va.w - vb.w)));
+    d.vmax = std::max(d.vmax, double(std::sqrt(va.x * va.x + va.y * va.y + va.z * va.z)));
+  }
+  std::printf("CPU-GPU after %d steps: max |dx| = %.3g m (%.3g dp), max |dv| = %.3g m/s (vmax %.3g), max |drho| = %.3g\n",
+              steps, d.pos, d.pos / scene.run.dp, d.vel, d.vmax, d.rho);
+  EXPECT_LT(d.pos, 1e-3 * scene.run.dp);
+  EXPECT_LT(d.vel, 1e-3 * std::max(d.vmax, 0.1));
+  EXPECT_LT(d.rho, 0.05);  // kg/m^3, i.e. 5e-5 relative
+  return d;
+}
+
+class CpuGpu : public ::testing::TestWithParam<std::vector<std::string>> {
+ protected:
+  void SetUp() override {
+    if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
+  }
+};
+
+TEST_P(CpuGpu, FieldsAgreeAfter200Steps) {
+  std::vector<std::string> sets = {"run.dp=0.02", "run.dt_fixed=2e-4", "output.snapshot_interval=0"};
+  for (const auto& s : GetParam()) sets.push_back(s);
+  run_both(sets, 200);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Effects, CpuGpu,
+    ::testing::Values(
+        std::vector<std::string>{},  // the scene's own set: Wendland, artificial, Fourtakas, Symplectic
+        std::vector<std::string>{"physics.kernel=cubic", "physics.integrator=verlet",
+                                 "physics.density_diffusion=molteni"},
+        std::vector<std::string>{"physics.viscosity=laminar", "physics.density_diffusion=fourtakas-full"},
+        std::vector<std::string>{"physics.viscosity=laminar+sps", "physics.density_diffusion=none"},
+        std::vector<std::string>{"domain.periodic=[\"y\"]", "domain.min=[-0.05,0.0,-0.05]", "wall.0.open_faces=[\"+z\",\"-y\",\"+y\"]",
+                                 "domain.max=[1.55,0.3,0.5]"}));
+
+// The 3D gate dam break over the whole run: the front position of the two backends agrees
+// within 1 % at every probe time once the front has left the gate.
+TEST(CpuGpuRun, GateFrontAgreesWithinOnePercent) {
+  if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
+  std::vector<std::vector<double>> fronts;
+  for (const char* backend : {"cpu", "cuda"}) {
+    const Scene scene = read_scene(testing::case_path("gate3d_water.toml"),
+                                   {"output.snapshot_interval=0", "run.t_end=0.8"});
+    RunOptions opt;
+    opt.out_dir = testing::temp_dir(backend);
+    opt.backend = backend;
+    opt.quiet = true;
+    std::vector<double> f;
+    const RunResult r = run_scene(scene, opt, validation::scene_probes());
+    ASSERT_TRUE(r.completed) << r.error;
+    const auto s = validation::read_series_csv(opt.out_dir + "/probes/front.csv");
+    fronts.push_back(s.v);
+  }
+  const std::size_t n = std::min(fronts[0].size(), fronts[1].size());
+  ASSERT_GT(n, 100u);
+  double worst = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (fronts[0][k] < 0.35) continue;  // front still at the gate
+    worst = std::max(worst, std::abs(fronts[0][k] - fronts[1][k]) / fronts[0][k]);
+  }
+  std::printf("gate front CPU vs GPU: worst relative difference %.4f over %zu probe times\n", worst, n);
+  EXPECT_LT(worst, 0.01);
+}
+
+}  // namespace
+}  // namespace breach

@@ -1,0 +1,60 @@
+// Helpers for tests that run whole scenes: read a case with overrides, run it into a
+// temporary directory, and watch it through an observer.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/scene/scene_reader.h"
+#include "core/solver/run.h"
+#include "validation/probes.h"
+
+namespace breach::testing {
+
+inline std::string case_path(const std::string& name) { return std::string(BREACH_SOURCE_DIR) + "/cases/" + name; }
+
+inline std::string temp_dir(const std::string& tag) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  auto d = std::filesystem::temp_directory_path() /
+           ("breach_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + tag);
+  std::filesystem::remove_all(d);
+  return d.string();
+}
+
+// Kinetic energy of the fluid, J (per metre in 2D).
+inline double kinetic_energy(const HostSnapshot& s, double mass) {
+  double e = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.code[i] == kFluid) {
+      const auto& v = s.velocity_density[i];
+      e += 0.5 * mass * (double(v.x) * v.x + double(v.y) * v.y + double(v.z) * v.z);
+    }
+  return e;
+}
+
+// An observer that calls a function at every observation (and so at the end of the run).
+class Watch final : public Observer {
+ public:
+  explicit Watch(std::function<void(EngineBase&)> f) : f_(std::move(f)) {}
+  void observe(EngineBase& e) override { f_(e); }
+  std::string name() const override { return "test-watch"; }
+
+ private:
+  std::function<void(EngineBase&)> f_;
+};
+
+// Scene probes plus a Watch.
+inline ObserverFactory probes_and(std::function<void(EngineBase&, const SolverSetup&)> f) {
+  return [f](const Scene& sc, const SolverSetup& s, const std::string& dir) {
+    auto v = validation::scene_probes()(sc, s, dir);
+    v.push_back(std::make_unique<Watch>([f, s](EngineBase& e) { f(e, s); }));
+    return v;
+  };
+}
+
+}  // namespace breach::testing

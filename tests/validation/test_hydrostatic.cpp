@@ -1,0 +1,85 @@
+// Hydrostatic tank at rest with DBC walls, 2D and 3D (PHYSICS.md 12.4): after settling the
+// pressure profile follows rho g (H - z); no particle leaves; kinetic energy decays.
+//
+// DBC's known error: the repulsive boundary layer holds the fluid about one smoothing
+// length off the walls and the pressure in the first h above the bed is noisy. We compare
+// the interior profile (from 2h above the bed to 2h below the surface), where Shepard
+// interpolation has a full kernel support of fluid, and state the measured errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tests/support/run_helpers.h"
+
+namespace breach {
+namespace {
+
+struct Result {
+  double max_profile_error = 0;  // max |p - rho g (H - z)| / (rho g H) in the interior
+  double ke_peak = 0, ke_end = 0;
+  double potential_scale = 0;    // M g H of the column
+  std::int64_t out = 0;
+  double min_fluid_z = 1e9, fluid_x_lo = 1e9, fluid_x_hi = -1e9;
+};
+
+Result run_tank(const std::string& file, double centre_x, double centre_y, double tank_x) {
+  const Scene scene = read_scene(testing::case_path(file), {"output.snapshot_interval=0"});
+  RunOptions opt;
+  opt.out_dir = testing::temp_dir(file);
+  opt.backend = "cpu";
+  opt.quiet = true;
+  Result res;
+  const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup& s) {
+    const HostSnapshot snap = e.snapshot();
+    const double ke = testing::kinetic_energy(snap, s.mass_fluid);
+    res.ke_peak = std::max(res.ke_peak, ke);
+    res.ke_end = ke;
+    if (e.time() < s.t_end - 1e-9) return;
+    // Final state: pressure profile along the vertical centre line.
+    const double g = std::abs(s.gravity[2]), H = s.surface_z;
+    std::vector<Vec3d> pts;
+    for (double z = 2 * s.h; z <= H - 2 * s.h; z += 0.5 * s.dp) pts.push_back({centre_x, centre_y, z});
+    const auto samples = e.sample(pts);
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      const double exact = s.rho0 * g * (H - pts[k][2]);
+      res.max_profile_error = std::max(res.max_profile_error, std::abs(samples[k].pressure - exact) / (s.rho0 * g * H));
+    }
+    double mass = 0;
+    for (std::size_t i = 0; i < snap.size(); ++i) {
+      if (snap.code[i] != kFluid) continue;
+      mass += s.mass_fluid;
+      res.min_fluid_z = std::min(res.min_fluid_z, double(snap.position[i].z));
+      res.fluid_x_lo = std::min(res.fluid_x_lo, double(snap.position[i].x));
+      res.fluid_x_hi = std::max(res.fluid_x_hi, double(snap.position[i].x));
+    }
+    res.potential_scale = mass * g * H;
+  }));
+  EXPECT_TRUE(r.completed) << r.error;
+  res.out = r.particles_out;
+  std::printf("%s: max interior pressure error %.4f rho g H; KE peak %.3g J, end %.3g J (M g H = %.3g J); "
+              "lowest fluid z %.4f m, fluid x in [%.4f, %.4f] (tank 0..%.2f m)\n",
+              file.c_str(), res.max_profile_error, res.ke_peak, res.ke_end, res.potential_scale, res.min_fluid_z,
+              res.fluid_x_lo, res.fluid_x_hi, tank_x);
+  return res;
+}
+
+void expect_at_rest(const Result& r, double tank_x) {
+  EXPECT_EQ(r.out, 0) << "particles left the domain";
+  // No fluid particle inside or behind a wall (wall surfaces at x = 0, x = tank_x, z = 0).
+  EXPECT_GT(r.min_fluid_z, 0.0);
+  EXPECT_GT(r.fluid_x_lo, 0.0);
+  EXPECT_LT(r.fluid_x_hi, tank_x);
+  // Stated DBC accuracy in the interior: within 3 % of rho g H.
+  EXPECT_LT(r.max_profile_error, 0.03);
+  // Kinetic energy decays: the end value is a small fraction of the peak of the settling
+  // transient, and negligible against the column's potential energy scale.
+  EXPECT_LT(r.ke_end, 0.5 * r.ke_peak);
+  EXPECT_LT(r.ke_end, 1e-5 * r.potential_scale);
+}
+
+TEST(Hydrostatic, Tank2DWithDbc) { expect_at_rest(run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0), 1.0); }
+TEST(Hydrostatic, Tank3DWithDbc) { expect_at_rest(run_tank("hydrostatic3d.toml", 0.15, 0.15, 0.3), 0.3); }
+
+}  // namespace
+}  // namespace breach
