@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -16,7 +17,13 @@
 
 namespace breach::testing {
 
-inline std::string case_path(const std::string& name) { return std::string(BREACH_SOURCE_DIR) + "/cases/" + name; }
+// The source tree: $BREACH_SOURCE_DIR when set (a build run from another checkout, e.g. on
+// the GPU machine), else the tree this binary was configured from.
+inline std::string source_dir() {
+  const char* e = std::getenv("BREACH_SOURCE_DIR");
+  return e && *e ? std::string(e) : std::string(BREACH_SOURCE_DIR);
+}
+inline std::string case_path(const std::string& name) { return source_dir() + "/cases/" + name; }
 
 inline std::string temp_dir(const std::string& tag) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
