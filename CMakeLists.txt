@@ -63,6 +63,9 @@ if(BREACH_SANITIZE)
 endif()
 
 set(BREACH_WARNINGS -Wall -Wextra -Wno-unknown-pragmas)
+# sqrtf and friends without errno: lets GCC inline them as single instructions (no NaN
+# or rounding semantics change; Breach never reads errno).
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
 
 # ---------------------------------------------------------------------------
 # Libraries, by floor (DESIGN.md "Floors")

@@ -19,6 +19,9 @@
 namespace breach {
 
 struct CpuExec {
+  // Neighbour-grid cells per kernel support (cell_grid.h): the CPU gains from smaller cells
+  // (fewer candidates), the GPU from fewer, longer contiguous ranges.
+  static constexpr int cell_reach = 2;
   static constexpr const char* name = "cpu";
 
   template <class F>

@@ -20,10 +20,14 @@ struct GridView {
   int nx, ny, nz;           // cells per axis (ny = 1 in 2D)
   int periodic_x, periodic_y, periodic_z;
   std::uint32_t n_cells;    // nx * ny * nz; key n_cells marks "no cell" (out of the domain)
-  // cell_start[c] = number of sorted particles with cell key < c, for c = 0..n_cells, so
-  // the particles of cells a..b (contiguous keys) are [cell_start[a], cell_start[b + 1]).
+  // Fluid and boundary particles are sorted into two parts: keys 0..n_cells-1 for fluid,
+  // n_cells..2 n_cells-1 for boundary particles (key 2 n_cells: out of the domain).
+  // cell_start[k] = number of sorted particles with key < k, for k = 0..2 n_cells, so the
+  // particles of keys a..b are [cell_start[a], cell_start[b + 1]). A boundary particle only
+  // needs the fluid part; a fluid particle visits both.
   const std::uint32_t* cell_start;
   real support2;            // (2h)^2
+  int reach;                // cells visited on each side: 1 (cell edge 2h) or 2 (edge h)
 };
 
 BREACH_HD int clamp_int(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
@@ -47,41 +51,46 @@ BREACH_HD Vec3 wrap_separation(const GridView& g, Vec3 d) {
   return d;
 }
 
-// Calls f(j, r_ij, r2) for every particle j with 1e-18 <= |r_ij|^2 <= (2h)^2, where
-// r_ij = x - x_j. `positions` are the sorted particle positions (w = code).
+enum class NeighbourPart : int { fluid = 0, boundary = 1 };
+
+// Calls f(j, r_ij, r2) for every particle j of one part (fluid or boundary) with
+// 1e-18 <= |r_ij|^2 <= (2h)^2, where r_ij = x - x_j. `positions` are the sorted particle
+// positions (w = code).
 template <class F>
-BREACH_HD void for_each_neighbour(const GridView& g, const Real4* positions, Vec3 x, F&& f) {
+BREACH_HD void for_each_neighbour_in(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
+                                     F&& f) {
+  const std::uint32_t* cell_start = g.cell_start + (part == NeighbourPart::boundary ? g.n_cells : 0u);
   const int cx = cell_coord(x.x, g.origin.x, g.inv_cell.x, g.nx);
   const int cy = cell_coord(x.y, g.origin.y, g.inv_cell.y, g.ny);
   const int cz = cell_coord(x.z, g.origin.z, g.inv_cell.z, g.nz);
-  const int y_lo = g.ny > 1 ? -1 : 0, y_hi = g.ny > 1 ? 1 : 0;
-  const int z_lo = g.nz > 1 ? -1 : 0, z_hi = g.nz > 1 ? 1 : 0;
+  const int y_lo = g.ny > 1 ? -g.reach : 0, y_hi = g.ny > 1 ? g.reach : 0;
+  const int z_lo = g.nz > 1 ? -g.reach : 0, z_hi = g.nz > 1 ? g.reach : 0;
   for (int dz = z_lo; dz <= z_hi; ++dz) {
     int z = cz + dz;
     if (z < 0 || z >= g.nz) {
       if (!g.periodic_z) continue;
-      z = (z + g.nz) % g.nz;
+      z = ((z % g.nz) + g.nz) % g.nz;
     }
     for (int dy = y_lo; dy <= y_hi; ++dy) {
       int y = cy + dy;
       if (y < 0 || y >= g.ny) {
         if (!g.periodic_y) continue;
-        y = (y + g.ny) % g.ny;
+        y = ((y % g.ny) + g.ny) % g.ny;
       }
       const int row = (z * g.ny + y) * g.nx;
-      // Non-periodic x: the three cells cx-1..cx+1 are one contiguous range of particles.
+      // Non-periodic x: the cells cx-reach..cx+reach are one contiguous range of particles.
       // Periodic x: visit them one by one with wrapped indices.
-      const int n_ranges = g.periodic_x ? 3 : 1;
+      const int n_ranges = g.periodic_x ? 2 * g.reach + 1 : 1;
       for (int r = 0; r < n_ranges; ++r) {
         int x0, x1;
         if (!g.periodic_x) {
-          x0 = cx > 0 ? cx - 1 : 0;
-          x1 = cx < g.nx - 1 ? cx + 1 : g.nx - 1;
+          x0 = cx - g.reach > 0 ? cx - g.reach : 0;
+          x1 = cx + g.reach < g.nx - 1 ? cx + g.reach : g.nx - 1;
         } else {
-          x0 = x1 = (cx + r - 1 + g.nx) % g.nx;
+          x0 = x1 = (((cx + r - g.reach) % g.nx) + g.nx) % g.nx;
         }
-        const std::uint32_t begin = g.cell_start[row + x0];
-        const std::uint32_t end = g.cell_start[row + x1 + 1];
+        const std::uint32_t begin = cell_start[row + x0];
+        const std::uint32_t end = cell_start[row + x1 + 1];
         for (std::uint32_t j = begin; j < end; ++j) {
           const Real4 pj = positions[j];
           Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
@@ -92,6 +101,13 @@ BREACH_HD void for_each_neighbour(const GridView& g, const Real4* positions, Vec
       }
     }
   }
+}
+
+// Every neighbour, fluid first, then boundary particles.
+template <class F>
+BREACH_HD void for_each_neighbour(const GridView& g, const Real4* positions, Vec3 x, F&& f) {
+  for_each_neighbour_in(g, NeighbourPart::fluid, positions, x, f);
+  for_each_neighbour_in(g, NeighbourPart::boundary, positions, x, f);
 }
 
 }  // namespace breach

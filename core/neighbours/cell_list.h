@@ -22,12 +22,13 @@ struct CellKeys {
   std::uint32_t* order;
   BREACH_HD void operator()(int i) const {
     const Real4 p = pos[i];
-    keys[i] = code_of(p) == kOut ? g.n_cells : cell_key(g, xyz(p));
+    const code_t c = code_of(p);
+    keys[i] = c == kOut ? 2 * g.n_cells : cell_key(g, xyz(p)) + (is_fluid(c) ? 0u : g.n_cells);
     order[i] = static_cast<std::uint32_t>(i);
   }
 };
 
-// cell_start[c] = first sorted index with key >= c, for c in 0..n_cells.
+// cell_start[k] = first sorted index with key >= k, for k in 0..n_keys (= 2 n_cells).
 struct CellStart {
   const std::uint32_t* keys;
   std::uint32_t n_cells;
@@ -51,9 +52,11 @@ struct Gather {
 
 }  // namespace passes
 
-// Grid geometry for a domain: cells of edge >= support (2h); periodic axes are tiled exactly.
-inline GridView make_grid(const DomainSpec& d, double support) {
+// Grid geometry for a domain: cells of edge >= support / reach; periodic axes are tiled
+// exactly.
+inline GridView make_grid(const DomainSpec& d, double support, int reach = 1) {
   GridView g{};
+  const double cell = support / reach;
   int n[3];
   double edge[3];
   for (int a = 0; a < 3; ++a) {
@@ -63,11 +66,13 @@ inline GridView make_grid(const DomainSpec& d, double support) {
       edge[a] = 1;
       continue;
     }
-    n[a] = std::max(1, d.periodic[a] ? int(std::floor(len / support)) : int(std::ceil(len / support)));
-    edge[a] = d.periodic[a] ? len / n[a] : support;
+    n[a] = std::max(1, d.periodic[a] ? int(std::floor(len / cell)) : int(std::ceil(len / cell)));
+    edge[a] = d.periodic[a] ? len / n[a] : cell;
+    if (d.periodic[a] && n[a] < 2 * reach + 1)
+      throw std::runtime_error(std::string("periodic axis ") + "xyz"[a] + " is too short for the neighbour grid");
   }
   const double total = double(n[0]) * n[1] * n[2];
-  if (total > 2.0e9)
+  if (total > 1.0e9)
     throw std::runtime_error("the cell grid would need " + std::to_string(total) +
                              " cells; shrink the domain or coarsen dp");
   g.origin = Vec3{real(d.min[0]), real(d.min[1]), real(d.min[2])};
@@ -81,6 +86,7 @@ inline GridView make_grid(const DomainSpec& d, double support) {
   g.period = Vec3{real(d.max[0] - d.min[0]), real(d.max[1] - d.min[1]), real(d.max[2] - d.min[2])};
   g.n_cells = static_cast<std::uint32_t>(total);
   g.support2 = real(support * support);
+  g.reach = reach;
   g.cell_start = nullptr;
   return g;
 }
@@ -89,21 +95,23 @@ template <class Exec>
 class CellList {
  public:
   CellList() = default;
-  CellList(const DomainSpec& d, double support, std::size_t n) { reset(d, support, n); }
+  CellList(const DomainSpec& d, double support, std::size_t n, int reach = Exec::cell_reach) {
+    reset(d, support, n, reach);
+  }
 
-  void reset(const DomainSpec& d, double support, std::size_t n) {
-    grid_ = make_grid(d, support);
+  void reset(const DomainSpec& d, double support, std::size_t n, int reach = Exec::cell_reach) {
+    grid_ = make_grid(d, support, reach);
     keys_.resize(n);
     order_.resize(n);
-    cell_start_.resize(std::size_t(grid_.n_cells) + 1);
+    cell_start_.resize(2 * std::size_t(grid_.n_cells) + 1);
   }
 
   // Computes keys and the sorting permutation for `pos` (n particles) and the cell ranges
   // of the sorted order. The caller gathers its fields with order() (see permute()).
   void sort(const Real4* pos, std::size_t n) {
     Exec::for_each(n, passes::CellKeys{grid_, pos, keys_.data(), order_.data()});
-    Exec::sort_pairs(keys_.data(), order_.data(), n, grid_.n_cells, scratch_);
-    Exec::for_each(n + 1, passes::CellStart{keys_.data(), grid_.n_cells, int(n), cell_start_.data()});
+    Exec::sort_pairs(keys_.data(), order_.data(), n, 2 * grid_.n_cells, scratch_);
+    Exec::for_each(n + 1, passes::CellStart{keys_.data(), 2 * grid_.n_cells, int(n), cell_start_.data()});
   }
   template <class T>
   void permute(Buffer<Exec, T>& field, Buffer<Exec, T>& tmp) const {

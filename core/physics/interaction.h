@@ -78,11 +78,10 @@ struct ForcePass {
     real drho = 0, ddt = 0, visc_max = 0;
     bool boundary_nb = false;
 
-    for_each_neighbour(p.grid, pos, xi, [&](int j, Vec3 r, real r2) {
+    auto pair = [&](int j, Vec3 r, real r2) {
       const Real4 pj4 = pos[j];
       const code_t cj = code_of(pj4);
       const bool fluid_j = is_fluid(cj);
-      if (!fluid_i && !fluid_j) return;  // boundary-boundary pairs do not interact
       const Real4 vj4 = vel_rho[j];
       const real rho_j = vj4.w;
       const real rr = sqrtf(r2);
@@ -143,7 +142,11 @@ struct ForcePass {
           ddt -= (m_j / rho_j) * ((rho_j - rho_i) - rho_h) * (fr * r2) * inv_r2e;
         }
       }
-    });
+    };
+    // Fluid neighbours for everyone; boundary neighbours only for fluid particles (a
+    // boundary particle never interacts with another boundary particle).
+    for_each_neighbour_in(p.grid, NeighbourPart::fluid, pos, xi, pair);
+    if (fluid_i) for_each_neighbour_in(p.grid, NeighbourPart::boundary, pos, xi, pair);
 
     if constexpr (Ddt != DensityDiffusionKind::none) {
       const bool cancel = Ddt != DensityDiffusionKind::fourtakas_full && boundary_nb &&

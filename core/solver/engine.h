@@ -74,9 +74,7 @@ struct InitialDensityPass {
       v.w = profile(p.z);
     } else if (c != kOut) {
       bool touches_fluid = false;
-      for_each_neighbour(g, pos, xyz(p), [&](int j, Vec3, real) {
-        if (is_fluid(code_of(pos[j]))) touches_fluid = true;
-      });
+      for_each_neighbour_in(g, NeighbourPart::fluid, pos, xyz(p), [&](int, Vec3, real) { touches_fluid = true; });
       v.w = touches_fluid ? rmax(profile(p.z), eos.rho0) : eos.rho0;
     }
     vel_rho[i] = v;
@@ -95,8 +93,7 @@ struct SamplePass {
   Real4* out;  // x: kernel sum, y: Shepard-interpolated pressure
   BREACH_HD void operator()(int k) const {
     real ksum = 0, psum = 0;
-    for_each_neighbour(g, pos, xyz(points[k]), [&](int j, Vec3, real r2) {
-      if (!is_fluid(code_of(pos[j]))) return;
+    for_each_neighbour_in(g, NeighbourPart::fluid, pos, xyz(points[k]), [&](int j, Vec3, real r2) {
       const real rho = vel_rho[j].w;
       const real vw = mass_fluid / rho * kernel.w(sqrtf(r2));
       ksum += vw;

@@ -58,8 +58,10 @@ void BM_NeighbourSort(benchmark::State& state) {
 }
 BENCHMARK(BM_NeighbourSort)->Arg(20)->Arg(40)->Arg(60)->Unit(benchmark::kMillisecond);
 
+// Args: particles per edge, cells per support (reach 1: cells of 2h; 2: cells of h).
 void BM_NeighbourQuery(benchmark::State& state) {
   const int n = int(state.range(0));
+  const int reach = int(state.range(1));
   const double dp = 0.01, h = std::sqrt(3.0) * dp;
   DomainSpec d;
   d.min = {0, 0, 0};
@@ -68,7 +70,7 @@ void BM_NeighbourQuery(benchmark::State& state) {
   Buffer<CpuExec, Real4> pos, tmp;
   pos.upload(host);
   Buffer<CpuExec, int> count(host.size());
-  CellList<CpuExec> cells(d, 2 * h, host.size());
+  CellList<CpuExec> cells(d, 2 * h, host.size(), reach);
   cells.sort(pos.data(), host.size());
   cells.permute(pos, tmp);
   for (auto _ : state) {
@@ -78,7 +80,7 @@ void BM_NeighbourQuery(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * int64_t(host.size()));
   state.counters["neighbours"] = double(count.download()[host.size() / 2]);
 }
-BENCHMARK(BM_NeighbourQuery)->Arg(20)->Arg(40)->Arg(60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourQuery)->ArgsProduct({{20, 40, 60}, {1, 2}})->Unit(benchmark::kMillisecond);
 
 // One full step (sort + interaction passes + update) of the 3D gate dam break, per
 // configuration; the interaction pass dominates. Arg: dp in mm.

@@ -16,6 +16,7 @@ namespace {
 struct Case {
   int dim;
   std::array<bool, 3> periodic;
+  int reach;
 };
 
 void check_against_brute_force(const Case& c) {
@@ -34,10 +35,11 @@ void check_against_brute_force(const Case& c) {
               c.dim == 3 ? real(d.min[1] + u(rng) * (d.max[1] - d.min[1])) : real(0),
               real(d.min[2] + u(rng) * (d.max[2] - d.min[2])), code_as_real(kFluid)};
   }
+  for (int i = 0; i < n; i += 5) host[i].w = code_as_real(kFixedWall);  // both sorted parts
   host[7].w = code_as_real(kOut);  // an out particle is never a neighbour
   Buffer<CpuExec, Real4> pos, tmp;
   pos.upload(host);
-  CellList<CpuExec> cells(d, support, n);
+  CellList<CpuExec> cells(d, support, n, c.reach);
   cells.sort(pos.data(), n);
   cells.permute(pos, tmp);
   const auto sorted = pos.download();
@@ -72,16 +74,35 @@ void check_against_brute_force(const Case& c) {
       if (r2 <= support * support && r2 >= 1e-18) expect.insert(j);
     }
     ASSERT_EQ(found, expect) << "particle " << i;
+    // The fluid part holds exactly the fluid neighbours.
+    std::set<int> fluid_found;
+    for_each_neighbour_in(g, NeighbourPart::fluid, sorted.data(), xyz(sorted[i]), [&](int j, Vec3, real) {
+      EXPECT_TRUE(is_fluid(code_of(sorted[j])));
+      fluid_found.insert(j);
+    });
+    for (int j : expect)
+      if (is_fluid(code_of(sorted[j]))) EXPECT_TRUE(fluid_found.count(j)) << "fluid neighbour " << j << " missed";
     pairs += long(found.size());
   }
   EXPECT_GT(pairs, n);  // the test exercised real neighbour sets
 }
 
-TEST(Neighbours, CellListMatchesBruteForce3D) { check_against_brute_force({3, {false, false, false}}); }
-TEST(Neighbours, CellListMatchesBruteForce2D) { check_against_brute_force({2, {false, false, false}}); }
-TEST(Neighbours, PeriodicX3D) { check_against_brute_force({3, {true, false, false}}); }
-TEST(Neighbours, PeriodicXZ2D) { check_against_brute_force({2, {true, false, true}}); }
-TEST(Neighbours, PeriodicAll3D) { check_against_brute_force({3, {true, true, true}}); }
+// reach 1: cells of 2h (the GPU's grid); reach 2: cells of h (the CPU's grid).
+TEST(Neighbours, CellListMatchesBruteForce3D) {
+  for (int reach : {1, 2}) check_against_brute_force({3, {false, false, false}, reach});
+}
+TEST(Neighbours, CellListMatchesBruteForce2D) {
+  for (int reach : {1, 2}) check_against_brute_force({2, {false, false, false}, reach});
+}
+TEST(Neighbours, PeriodicX3D) {
+  for (int reach : {1, 2}) check_against_brute_force({3, {true, false, false}, reach});
+}
+TEST(Neighbours, PeriodicXZ2D) {
+  for (int reach : {1, 2}) check_against_brute_force({2, {true, false, true}, reach});
+}
+TEST(Neighbours, PeriodicAll3D) {
+  for (int reach : {1, 2}) check_against_brute_force({3, {true, true, true}, reach});
+}
 
 }  // namespace
 }  // namespace breach

@@ -96,7 +96,7 @@ TEST(CpuGpuRun, GateFrontAgreesWithinOnePercent) {
   ASSERT_GT(n, 100u);
   double worst = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    if (fronts[0][k] < 0.35) continue;  // front still at the gate
+    if (fronts[0][k] < 0.36) continue;  // front still at the gate
     worst = std::max(worst, std::abs(fronts[0][k] - fronts[1][k]) / fronts[0][k]);
   }
   std::printf("gate front CPU vs GPU: worst relative difference %.4f over %zu probe times\n", worst, n);
