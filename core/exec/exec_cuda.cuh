@@ -23,9 +23,6 @@ __global__ void for_each_kernel(int n, F f) {
 }  // namespace detail
 
 struct CudaExec {
-  // Neighbour-grid cells per kernel support (cell_grid.h): the CPU gains from smaller cells
-  // (fewer candidates), the GPU from fewer, longer contiguous ranges.
-  static constexpr int cell_reach = 1;
   // Neighbour-grid cells per kernel support (cell_grid.h): the GPU gains from fewer,
   // longer contiguous ranges; the CPU (exec_cpu.h) from smaller cells.
   static constexpr int cell_reach = 1;

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 
 #include "core/scene/geometry.h"
 #include "core/scene/scene_reader.h"
@@ -91,6 +93,10 @@ TEST(CpuGpuRun, GateFrontAgreesWithinOnePercent) {
     ASSERT_TRUE(r.completed) << r.error;
     const auto s = validation::read_series_csv(opt.out_dir + "/probes/front.csv");
     fronts.push_back(s.v);
+    if (const char* keep = std::getenv("BREACH_TEST_OUT"))  // keep the series for the record
+      std::filesystem::copy_file(opt.out_dir + "/probes/front.csv",
+                                 std::string(keep) + "/gate_front_" + backend + ".csv",
+                                 std::filesystem::copy_options::overwrite_existing);
   }
   const std::size_t n = std::min(fronts[0].size(), fronts[1].size());
   ASSERT_GT(n, 100u);
