@@ -29,6 +29,21 @@ breach_test_exe(breach_gpu_tests gpu
 add_test(NAME cli.version COMMAND breach --version)
 set_tests_properties(cli.version PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Breach [0-9]")
 
+# A bad scene: exit code 2, a message naming file, line and key, and no output directory.
+add_test(NAME cli.bad_scene_exits_2_and_writes_nothing
+  COMMAND sh -c "rm -rf \"$1\"; $0 run ${CMAKE_CURRENT_SOURCE_DIR}/scene/bad/negative_dp.toml --out \"$1\" 2>\"$1.err\"; rc=$?; cat \"$1.err\"; test $rc -eq 2 && test ! -e \"$1\" && grep -q \"negative_dp.toml:[0-9]*: key 'run.dp'\" \"$1.err\""
+          $<TARGET_FILE:breach> ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_scene_out)
+set_tests_properties(cli.bad_scene_exits_2_and_writes_nothing PROPERTIES LABELS unit)
+# A one-step smoke run of every scene in cases/ (STYLE.md 15c).
+file(GLOB BREACH_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
+foreach(case ${BREACH_CASES})
+  get_filename_component(case_name ${case} NAME_WE)
+  add_test(NAME smoke.${case_name}
+    COMMAND breach run ${case} --backend cpu --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/${case_name}
+            --set run.max_steps=2 --set run.dp=0.02)
+  set_tests_properties(smoke.${case_name} PROPERTIES LABELS unit)
+endforeach()
+
 if(BREACH_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

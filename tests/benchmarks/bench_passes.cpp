@@ -10,6 +10,7 @@
 #include "core/neighbours/cell_list.h"
 #include "core/scene/geometry.h"
 #include "core/scene/scene_reader.h"
+#include "core/solver/engine.h"
 #include "core/solver/engine_base.h"
 #include "core/solver/setup.h"
 
@@ -101,6 +102,28 @@ BENCHMARK_CAPTURE(BM_GateStep, verlet_artificial_noddt,
     ->Arg(20)->Arg(12)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_GateStep, symplectic_laminar_sps, std::vector<std::string>{"physics.viscosity=laminar+sps"})
     ->Arg(20)->Unit(benchmark::kMillisecond);
+
+// The interaction (force) pass alone, on the sorted particles of the 3D gate scene at rest.
+// Arg: dp in mm.
+void BM_InteractionPass(benchmark::State& state, std::vector<std::string> sets) {
+  sets.push_back("run.dp=" + std::to_string(state.range(0) / 1000.0));
+  const Scene scene = read_scene(std::string(BREACH_SOURCE_DIR) + "/cases/gate3d_water.toml", sets);
+  const ParticleSet ps = build_particles(scene);
+  const SolverSetup setup = make_setup(scene, ps);
+  Engine<CpuExec> engine(setup, ps);
+  for (auto _ : state) engine.force_(engine);
+  state.SetItemsProcessed(state.iterations() * int64_t(ps.size()));
+  state.counters["particles"] = double(ps.size());
+}
+BENCHMARK_CAPTURE(BM_InteractionPass, wendland_artificial_fourtakas, std::vector<std::string>{})
+    ->Arg(20)->Arg(12)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_InteractionPass, wendland_artificial_noddt,
+                  std::vector<std::string>{"physics.density_diffusion=none"})
+    ->Arg(12)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_InteractionPass, cubic_laminar_molteni,
+                  std::vector<std::string>{"physics.kernel=cubic", "physics.viscosity=laminar",
+                                           "physics.density_diffusion=molteni"})
+    ->Arg(12)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace breach
