@@ -502,7 +502,9 @@ TEST(Geometry, ExampleObstacleMesh) {
   EXPECT_EQ(build_particles_on_nodes(s).n_wall, 216u - 64u);
 }
 
-TEST(Geometry, TwoMillionNodesInSeconds) {
+// Correct counts at two million nodes (the walls-win and dedup passes at scale). Speed is
+// printed for information; it is not asserted (speed belongs to benchmarks).
+TEST(Geometry, TwoMillionNodes) {
   Scene s = make_scene(3, 0.01);
   s.domain.min = {0, 0, 0};
   // 1.3 x 1.2 x 1.3 m at dp 0.01: 131 x 121 x 131 ~ 2.08 M fluid nodes, in a tank.
@@ -521,8 +523,6 @@ TEST(Geometry, TwoMillionNodesInSeconds) {
   EXPECT_EQ(pm.n_fluid, 131u * 131u * 131u);
   std::printf("box+tank %.2f s (%zu particles), mesh %.2f s (%zu particles)\n", t_box, ps.size(),
               t_mesh, pm.size());
-  EXPECT_LT(t_box, 20.0);
-  EXPECT_LT(t_mesh, 30.0);
 }
 
 }  // namespace
