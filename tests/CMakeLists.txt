@@ -34,6 +34,11 @@ add_test(NAME cli.bad_scene_exits_2_and_writes_nothing
   COMMAND sh -c "rm -rf \"$1\"; $0 run ${CMAKE_CURRENT_SOURCE_DIR}/scene/bad/negative_dp.toml --out \"$1\" 2>\"$1.err\"; rc=$?; cat \"$1.err\"; test $rc -eq 2 && test ! -e \"$1\" && grep -q \"negative_dp.toml:[0-9]*: key 'run.dp'\" \"$1.err\""
           $<TARGET_FILE:breach> ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_scene_out)
 set_tests_properties(cli.bad_scene_exits_2_and_writes_nothing PROPERTIES LABELS unit)
+# kill -9 a run part-way, resume it, and compare with an uninterrupted run (issue 4).
+add_test(NAME cli.kill_and_resume_is_bitwise
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_and_resume.sh $<TARGET_FILE:breach> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/kill_and_resume)
+set_tests_properties(cli.kill_and_resume_is_bitwise PROPERTIES LABELS "unit;stability")
 # A one-step smoke run of every scene in cases/ (STYLE.md 15c).
 file(GLOB BREACH_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
 foreach(case ${BREACH_CASES})

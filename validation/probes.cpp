@@ -19,7 +19,7 @@ double first_crossing(const std::vector<double>& ksum, double threshold) {
   return 1;
 }
 
-ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::string& out_dir) {
+ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::string& out_dir, double resume_time) {
   const auto dir = std::filesystem::path(out_dir) / "probes";
   std::filesystem::create_directories(dir);
   for (const auto& spec : scene.probes) {
@@ -44,7 +44,9 @@ ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::stri
         if (std::fabs(d[a]) > std::fabs(d[p.axis])) p.axis = a;
       quantity = spec.kind == ProbeKind::front ? std::string("front_") + "xyz"[p.axis] + "_m" : "surface_z_m";
     }
-    p.csv = std::make_unique<SeriesWriter>((dir / (spec.name + ".csv")).string(), quantity);
+    const std::string path = (dir / (spec.name + ".csv")).string();
+    p.csv = resume_time >= 0 ? std::make_unique<SeriesWriter>(path, quantity, resume_time)
+                             : std::make_unique<SeriesWriter>(path, quantity);
     probes_.push_back(std::move(p));
   }
   last_.assign(probes_.size(), 0.0);
@@ -70,9 +72,9 @@ void ProbeSet::observe(EngineBase& engine) {
 }
 
 ObserverFactory scene_probes() {
-  return [](const Scene& scene, const SolverSetup& setup, const std::string& out_dir) {
+  return [](const Scene& scene, const SolverSetup& setup, const std::string& out_dir, double resume_time) {
     std::vector<std::unique_ptr<Observer>> v;
-    if (!scene.probes.empty()) v.push_back(std::make_unique<ProbeSet>(scene, setup, out_dir));
+    if (!scene.probes.empty()) v.push_back(std::make_unique<ProbeSet>(scene, setup, out_dir, resume_time));
     return v;
   };
 }

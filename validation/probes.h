@@ -24,7 +24,8 @@ double first_crossing(const std::vector<double>& ksum, double threshold);
 
 class ProbeSet final : public Observer {
  public:
-  ProbeSet(const Scene& scene, const SolverSetup& setup, const std::string& out_dir);
+  // resume_time >= 0: continue existing series, dropping rows after that time.
+  ProbeSet(const Scene& scene, const SolverSetup& setup, const std::string& out_dir, double resume_time = -1);
   void observe(EngineBase& engine) override;
   std::string name() const override { return "probes"; }
   // Last value of each probe, in scene order (for tests and the summary).

@@ -1,5 +1,6 @@
 // Breach: the command line.
 //   breach run SCENE [--out DIR] [--backend auto|cpu|cuda] [--set K=V]...
+//   breach run --resume DIR [--backend ...]
 //   breach check SCENE [--set K=V]...
 //   breach --version
 // Exit codes: 0 success, 1 run failure (numerical blow-up, I/O), 2 bad input (scene error).
@@ -36,10 +37,22 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
 }
 
 int cmd_run(const std::string& path, const std::vector<std::string>& sets, std::string out,
-            const std::string& backend) {
-  const breach::Scene scene = breach::read_scene(path, sets);
-  if (out.empty()) out = "runs/" + scene.name;
+            const std::string& backend, const std::string& resume) {
   breach::RunOptions opt;
+  std::string scene_path = path;
+  if (!resume.empty()) {
+    // The run directory holds the effective scene; a resumed run may not change it.
+    if (!path.empty() || !sets.empty() || !out.empty())
+      throw breach::SceneError("--resume", 0, "", "--resume DIR takes the scene and output directory from DIR; "
+                                                  "give no SCENE, --set or --out with it");
+    scene_path = (std::filesystem::path(resume) / "scene.toml").string();
+    out = resume;
+    opt.resume = true;
+  } else if (path.empty()) {
+    throw breach::SceneError("breach run", 0, "", "expected a SCENE file (or --resume DIR)");
+  }
+  const breach::Scene scene = breach::read_scene(scene_path, sets);
+  if (out.empty()) out = "runs/" + scene.name;
   opt.out_dir = out;
   opt.backend = backend;
   const breach::RunResult r = breach::run_scene(scene, opt, breach::validation::scene_probes());
@@ -55,11 +68,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("Breach ") + BREACH_VERSION);
   app.require_subcommand(1);
 
-  std::string scene, out, backend = "";
+  std::string scene, out, backend = "", resume;
   std::vector<std::string> sets;
 
   auto* run = app.add_subcommand("run", "Run a scene to its end time");
-  run->add_option("scene", scene, "Scene file (TOML)")->required();
+  run->add_option("scene", scene, "Scene file (TOML)");
+  run->add_option("--resume", resume, "Continue the run in DIR from its last checkpoint (DIR/checkpoint.h5)");
   run->add_option("--out", out, "Output directory (default runs/<scene name>)");
   run->add_option("--backend", backend, "auto | cpu | cuda (default: the scene's run.backend)")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
@@ -71,7 +85,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*run) return cmd_run(scene, sets, out, backend);
+    if (*run) return cmd_run(scene, sets, out, backend, resume);
     if (*check) return cmd_check(scene, sets);
   } catch (const breach::SceneError& e) {
     fmt::print(stderr, "error: {}\n", e.what());

@@ -4,7 +4,10 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -133,6 +136,23 @@ SnapshotWriter::SnapshotWriter(std::string directory) : dir_(std::move(directory
                                          ec ? ec.message() : "not a directory"));
 }
 
+SnapshotWriter::SnapshotWriter(std::string directory, const std::vector<double>& times, std::size_t n)
+    : SnapshotWriter(std::move(directory)) {
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const std::string name = fmt::format("snap_{:05d}.h5", k);
+    if (!fs::exists(fs::path(dir_) / name))
+      throw std::runtime_error(fmt::format("cannot resume: snapshot '{}' is missing", (fs::path(dir_) / name).string()));
+    entries_.push_back(Entry{name, times[k], n});
+  }
+  // Snapshots written after the checkpoint belong to the lost part of the run.
+  for (std::size_t k = times.size();; ++k) {
+    const fs::path extra = fs::path(dir_) / fmt::format("snap_{:05d}.h5", k);
+    if (!fs::exists(extra)) break;
+    fs::remove(extra);
+  }
+  write_xdmf();
+}
+
 void SnapshotWriter::write(const HostSnapshot& s) {
   const std::size_t n = s.size();
   const std::string name = fmt::format("snap_{:05d}.h5", entries_.size());
@@ -253,12 +273,117 @@ SeriesWriter::SeriesWriter(const std::string& path, const std::string& quantity)
   if (!out_) throw std::runtime_error(fmt::format("cannot write series file '{}'", path));
 }
 
+SeriesWriter::SeriesWriter(const std::string& path, const std::string& quantity, double resume_time) {
+  std::vector<std::string> keep;
+  {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(fmt::format("cannot resume: series file '{}' is missing", path));
+    std::string line;
+    bool header = true;
+    while (std::getline(in, line)) {
+      if (header) {
+        header = false;
+        continue;
+      }
+      const double t = std::strtod(line.c_str(), nullptr);
+      if (t <= resume_time + 1e-7 * std::max(1.0, std::abs(resume_time))) keep.push_back(line);
+    }
+  }
+  out_.open(path, std::ios::out | std::ios::trunc);
+  if (!out_) throw std::runtime_error(fmt::format("cannot open series file '{}' for writing", path));
+  out_ << "time_s," << quantity << '\n';
+  for (const auto& l : keep) out_ << l << '\n';
+  out_.flush();
+  if (!out_) throw std::runtime_error(fmt::format("cannot write series file '{}'", path));
+}
+
 void SeriesWriter::append(double time, double value) {
   char line[64];
   const int len = std::snprintf(line, sizeof line, "%.9g,%.9g\n", time, value);
   out_.write(line, len);
   out_.flush();
   if (!out_) throw std::runtime_error("cannot append to series file (write failed)");
+}
+
+// ---------------------------------------------------------------------------
+// Checkpoints
+// ---------------------------------------------------------------------------
+
+namespace {
+
+template <typename T>
+T read_scalar_attribute(hid_t obj, const char* name, hid_t mem_type, const std::string& file) {
+  Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, file, fmt::format("H5Aopen '{}'", name).c_str());
+  T v{};
+  check(H5Aread(attr.get(), mem_type, &v), file, fmt::format("H5Aread '{}'", name));
+  return v;
+}
+
+template <typename T>
+std::vector<T> read_dataset(hid_t f, const char* name, hid_t mem_type, std::size_t cols, const std::string& file) {
+  Handle dset(H5Dopen2(f, name, H5P_DEFAULT), H5Dclose, file, fmt::format("H5Dopen2 '{}'", name).c_str());
+  Handle space(H5Dget_space(dset.get()), H5Sclose, file, "H5Dget_space");
+  hsize_t dims[2] = {0, 0};
+  const int rank = H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  if (rank < 1) throw std::runtime_error(fmt::format("HDF5: bad dataset '{}' in '{}'", name, file));
+  std::vector<T> v(static_cast<std::size_t>(dims[0]) * cols);
+  if (!v.empty()) check(H5Dread(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), file,
+                        fmt::format("H5Dread '{}'", name));
+  return v;
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const EngineState& st, const std::vector<double>& snapshot_times) {
+  static_assert(sizeof(Real4) == 16, "Real4 is four float32");
+  fs::path tmp = path;
+  tmp += ".tmp";
+  const std::size_t n = st.position.size();
+  try {
+    Handle f(H5Fcreate(tmp.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, path,
+             "H5Fcreate (temporary checkpoint)");
+    write_dataset(f.get(), "position_code", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, st.position.data(), n, 4,
+                  "m (w: particle code bits)", path);
+    write_dataset(f.get(), "velocity_density", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, st.velocity_density.data(), n, 4,
+                  "m/s, kg/m^3", path);
+    if (!st.velocity_density_prev.empty())
+      write_dataset(f.get(), "velocity_density_prev", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT,
+                    st.velocity_density_prev.data(), n, 4, "m/s, kg/m^3", path);
+    write_dataset(f.get(), "id", H5T_STD_U32LE, H5T_NATIVE_UINT32, st.id.data(), n, 1, nullptr, path);
+    write_dataset(f.get(), "snapshot_times", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, snapshot_times.data(),
+                  snapshot_times.size(), 1, "s", path);
+    write_scalar_attribute(f.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, st.time, path);
+    write_scalar_attribute(f.get(), "dt_next", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, st.dt_next, path);
+    write_scalar_attribute(f.get(), "step", H5T_STD_I64LE, H5T_NATIVE_INT64, static_cast<std::int64_t>(st.step), path);
+    write_scalar_attribute(f.get(), "verlet_counter", H5T_STD_I32LE, H5T_NATIVE_INT32,
+                           static_cast<std::int32_t>(st.verlet_counter), path);
+    check(H5Fflush(f.get(), H5F_SCOPE_LOCAL), path, "H5Fflush");
+    f.close_checked(path, "H5Fclose");
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw;
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot rename '{}' to '{}': {}", tmp.string(), path, ec.message()));
+}
+
+EngineState read_checkpoint(const std::string& path, std::vector<double>& snapshot_times) {
+  if (!fs::exists(path)) throw std::runtime_error(fmt::format("no checkpoint '{}' to resume from", path));
+  Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, path, "H5Fopen");
+  EngineState st;
+  st.time = read_scalar_attribute<double>(f.get(), "time", H5T_NATIVE_DOUBLE, path);
+  st.dt_next = read_scalar_attribute<double>(f.get(), "dt_next", H5T_NATIVE_DOUBLE, path);
+  st.step = static_cast<long>(read_scalar_attribute<std::int64_t>(f.get(), "step", H5T_NATIVE_INT64, path));
+  st.verlet_counter = read_scalar_attribute<std::int32_t>(f.get(), "verlet_counter", H5T_NATIVE_INT32, path);
+  st.position = read_dataset<Real4>(f.get(), "position_code", H5T_NATIVE_FLOAT, 1, path);
+  st.velocity_density = read_dataset<Real4>(f.get(), "velocity_density", H5T_NATIVE_FLOAT, 1, path);
+  if (H5Lexists(f.get(), "velocity_density_prev", H5P_DEFAULT) > 0)
+    st.velocity_density_prev = read_dataset<Real4>(f.get(), "velocity_density_prev", H5T_NATIVE_FLOAT, 1, path);
+  st.id = read_dataset<std::uint32_t>(f.get(), "id", H5T_NATIVE_UINT32, 1, path);
+  snapshot_times = read_dataset<double>(f.get(), "snapshot_times", H5T_NATIVE_DOUBLE, 1, path);
+  return st;
 }
 
 }  // namespace breach

@@ -30,6 +30,14 @@ struct HostSnapshot {
 class SnapshotWriter {
  public:
   explicit SnapshotWriter(std::string directory);
+  // Resuming a run: the first `times.size()` snapshots already in the directory (of n
+  // particles each) are kept, later ones are removed, and numbering continues after them.
+  SnapshotWriter(std::string directory, const std::vector<double>& times, std::size_t n);
+  const std::vector<double> times() const {
+    std::vector<double> t;
+    for (const auto& e : entries_) t.push_back(e.time);
+    return t;
+  }
   void write(const HostSnapshot& s);
   int count() const { return static_cast<int>(entries_.size()); }
 
@@ -45,10 +53,29 @@ class SnapshotWriter {
 class SeriesWriter {
  public:
   SeriesWriter(const std::string& path, const std::string& quantity);
+  // Resuming a run: keeps the header and the rows with time <= resume_time of an existing
+  // file (rows written after the checkpoint are dropped), then appends.
+  SeriesWriter(const std::string& path, const std::string& quantity, double resume_time);
   void append(double time, double value);
 
  private:
   std::ofstream out_;
 };
+
+// The complete state of an engine, in its own (sorted) particle order, so that a run
+// continued from it takes exactly the steps the uninterrupted run would have taken.
+struct EngineState {
+  double time = 0, dt_next = 0;
+  long step = 0;
+  int verlet_counter = 0;
+  std::vector<Real4> position, velocity_density, velocity_density_prev;  // prev: Verlet only
+  std::vector<std::uint32_t> id;
+};
+
+// Checkpoint file: the engine state plus the times of the snapshots written so far. Written
+// to PATH.tmp and renamed over PATH, so a crash while writing leaves the previous checkpoint
+// intact. Throws std::runtime_error naming the file on any HDF5 failure.
+void write_checkpoint(const std::string& path, const EngineState& state, const std::vector<double>& snapshot_times);
+EngineState read_checkpoint(const std::string& path, std::vector<double>& snapshot_times);
 
 }  // namespace breach

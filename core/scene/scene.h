@@ -127,6 +127,11 @@ struct RunSpec {
   double coef_dt_min = 0.05;              // dt_min = coef_dt_min * h / c0
   std::optional<long> max_steps;          // stop after this many steps
   std::string backend = "auto";          // auto | cpu | cuda
+  // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
+  double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)
+  double max_out_fraction = 0.01;         // fraction of fluid particles allowed to leave
+  long dt_collapse_steps = 100;           // consecutive steps clamped at dt_min that stop a run
+  double checkpoint_interval = 0.1;       // s of simulated time between checkpoints; 0 = off
 };
 
 struct OutputSpec {

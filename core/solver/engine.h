@@ -35,6 +35,8 @@ struct DtTerms {
   const Real4* ace_drho;
   real* acc2;
   real* vel2;
+  real* rho_dev;  // |rho / rho0 - 1| of fluid particles, for the watchdog's density band
+  real inv_rho0;
   BREACH_HD void operator()(int i) const {
     const bool fluid = is_fluid(code_of(pos[i]));
     const Real4 a = ace_drho[i];
@@ -43,6 +45,7 @@ struct DtTerms {
     const bool bad = !(a.x == a.x && a.y == a.y && a.z == a.z && a.w == a.w && v.w == v.w);
     acc2[i] = bad ? a.x + a.y + a.z + a.w + v.w : (fluid ? a.x * a.x + a.y * a.y + a.z * a.z : real(0));
     vel2[i] = fluid ? v.x * v.x + v.y * v.y + v.z * v.z : real(0);
+    rho_dev[i] = fluid ? fabsf(v.w * inv_rho0 - real(1)) : real(0);
   }
 };
 
@@ -133,6 +136,7 @@ class Engine final : public EngineBase {
     visc_dt_.resize(n_);
     acc2_.resize(n_);
     vel2_.resize(n_);
+    rho_dev_.resize(n_);
     tmp4_.resize(n_);
     tmp_u32_.resize(n_);
     flags_.resize(n_);
@@ -159,7 +163,7 @@ class Engine final : public EngineBase {
 
   std::size_t bytes_per_particle() const override {
     std::size_t b = pos_.bytes() + vel_rho_.bytes() + id_.bytes() + ace_drho_.bytes() + visc_dt_.bytes() +
-                    acc2_.bytes() + vel2_.bytes() + cells_.bytes() + tmp4_.bytes() +
+                    acc2_.bytes() + vel2_.bytes() + rho_dev_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes();
     return n_ ? b / n_ : 0;
@@ -200,6 +204,37 @@ class Engine final : public EngineBase {
     r.time = t_;
     r.step = step_;
     return r;
+  }
+
+  EngineState save_state() override {
+    Exec::synchronize();
+    EngineState st;
+    st.time = t_;
+    st.dt_next = dt_next_;
+    st.step = step_;
+    st.verlet_counter = verlet_counter_;
+    st.position = pos_.download();
+    st.velocity_density = vel_rho_.download();
+    if (vel_rho_prev_.size()) st.velocity_density_prev = vel_rho_prev_.download();
+    st.id = id_.download();
+    return st;
+  }
+
+  void restore_state(const EngineState& st) override {
+    if (st.position.size() != n_ || st.velocity_density.size() != n_ || st.id.size() != n_ ||
+        (vel_rho_prev_.size() && st.velocity_density_prev.size() != n_))
+      throw std::runtime_error("checkpoint does not match the scene: " + std::to_string(st.position.size()) +
+                               " particles saved, " + std::to_string(n_) + " in the scene (or integrator changed)");
+    t_ = st.time;
+    dt_next_ = st.dt_next;
+    step_ = st.step;
+    verlet_counter_ = st.verlet_counter;
+    pos_.upload(st.position);
+    vel_rho_.upload(st.velocity_density);
+    if (vel_rho_prev_.size()) vel_rho_prev_.upload(st.velocity_density_prev);
+    id_.upload(st.id);
+    // The cell list is rebuilt by the next step's sort; sample() before it needs it now.
+    sort_particles();
   }
 
   HostSnapshot snapshot() override {
@@ -359,11 +394,25 @@ class Engine final : public EngineBase {
   // Next dt from this interaction: CFL * min(sqrt(h/|a|max), h/(max(c0,10 vmax) + h visc_max),
   // h^2/(lambda nu)); PHYSICS.md section 5. Stops with a diagnostic on NaN.
   double dt_limit(StepReport& r) {
-    Exec::for_each(n_, passes::DtTerms{pos_.data(), vel_rho_.data(), ace_drho_.data(), acc2_.data(), vel2_.data()});
+    Exec::for_each(n_, passes::DtTerms{pos_.data(), vel_rho_.data(), ace_drho_.data(), acc2_.data(), vel2_.data(),
+                                       rho_dev_.data(), real(1.0 / s_.rho0)});
     const double a2 = Exec::reduce_max(acc2_.data(), n_, reduce_scratch_);
     const double v2 = Exec::reduce_max(vel2_.data(), n_, reduce_scratch_);
     const double vm = Exec::reduce_max(visc_dt_.data(), n_, reduce_scratch_);
-    if (!(a2 == a2) || !(v2 == v2) || !(vm == vm)) blow_up("NaN in acceleration, velocity or density");
+    if (!(a2 == a2) || !(v2 == v2) || !(vm == vm))
+      blow_up("NaN in acceleration, velocity or density", [](const Real4& p, const Real4& v, const Real4& a) {
+        (void)p;
+        return !(a.x == a.x && a.y == a.y && a.z == a.z && a.w == a.w && v.w == v.w && v.x == v.x);
+      }, "the time step was too large for the forces, or particles overlapped");
+    const double dev = Exec::reduce_max(rho_dev_.data(), n_, reduce_scratch_);
+    if (dev > s_.density_band) {
+      const double lo = s_.rho0 * (1 - s_.density_band), hi = s_.rho0 * (1 + s_.density_band);
+      blow_up("fluid density left the band [" + std::to_string(lo) + ", " + std::to_string(hi) + "] kg/m^3",
+              [lo, hi](const Real4& p, const Real4& v, const Real4&) {
+                return is_fluid(code_of(p)) && (v.w < lo || v.w > hi);
+              }, "strong compression against a wall or a gap in the boundary (particles squeezed "
+                 "through DBC layers); try a smaller CFL or more wall layers");
+    }
     const double amax = std::sqrt(std::max(a2, 1e-30));
     const double dt_f = std::sqrt(s_.h / amax);
     const double dt_cv = s_.h / (std::max(s_.c0, 10.0 * std::sqrt(v2)) + s_.h * std::max(vm, 0.0));
@@ -378,24 +427,24 @@ class Engine final : public EngineBase {
     return dt;
   }
 
-  [[noreturn]] void blow_up(const std::string& cause) {
+  // Stops the run: names the first particle that `bad` selects (id, code, position,
+  // density), the step and time, and the probable cause.
+  template <class Pred>
+  [[noreturn]] void blow_up(const std::string& what, Pred bad, const std::string& probable_cause) {
     Exec::synchronize();
     const auto pos = pos_.download();
     const auto vr = vel_rho_.download();
     const auto a = ace_drho_.download();
     const auto id = id_.download();
     std::ostringstream os;
-    os << "numerical blow-up at step " << step_ << ", t = " << t_ << " s: " << cause;
+    os << "watchdog: " << what << " at step " << step_ << ", t = " << t_ << " s";
     for (std::size_t k = 0; k < n_; ++k) {
-      const bool bad = !(a[k].x == a[k].x && a[k].y == a[k].y && a[k].z == a[k].z && a[k].w == a[k].w &&
-                         vr[k].w == vr[k].w && vr[k].x == vr[k].x);
-      if (bad) {
-        os << "; first bad particle id " << id[k] << " (code " << code_of(pos[k]) << ") at (" << pos[k].x << ", "
-           << pos[k].y << ", " << pos[k].z << ") m, density " << vr[k].w
-           << " kg/m^3; probable cause: time step too large for the forces, or particles overlapping";
-        break;
-      }
+      if (!bad(pos[k], vr[k], a[k])) continue;
+      os << "; first offending particle id " << id[k] << " (code " << code_of(pos[k]) << ") at (" << pos[k].x
+         << ", " << pos[k].y << ", " << pos[k].z << ") m, density " << vr[k].w << " kg/m^3";
+      break;
     }
+    os << "; probable cause: " << probable_cause;
     throw NumericalBlowUp(os.str());
   }
 
@@ -409,7 +458,7 @@ class Engine final : public EngineBase {
   ForceFn force_ = nullptr;
   std::unique_ptr<BoundaryModule> boundary_;
   Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_;
-  Buffer<Exec, real> visc_dt_, acc2_, vel2_;
+  Buffer<Exec, real> visc_dt_, acc2_, vel2_, rho_dev_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_;
   Buffer<Exec, std::int32_t> flags_;
   Buffer<Exec, SpsTensor> sps_;

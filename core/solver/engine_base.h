@@ -45,6 +45,9 @@ class EngineBase {
   virtual std::size_t bytes_per_particle() const = 0;
   virtual std::string backend() const = 0;
   virtual std::string device_name() const = 0;
+  // Checkpoints: the whole state, and a restore that continues bit for bit.
+  virtual EngineState save_state() = 0;
+  virtual void restore_state(const EngineState& state) = 0;
 };
 
 std::unique_ptr<EngineBase> make_engine_cpu(const SolverSetup& setup, const ParticleSet& particles);

@@ -82,18 +82,28 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   const SolverSetup setup = make_setup(scene, ps);
   const std::string backend = opt.backend.empty() ? scene.run.backend : opt.backend;
 
-  fs::create_directories(opt.out_dir);
-  {
-    std::ofstream f(fs::path(opt.out_dir) / "scene.toml");
+  const fs::path out(opt.out_dir);
+  fs::create_directories(out);
+  if (!opt.resume) {
+    std::ofstream f(out / "scene.toml");
     f << "# Effective scene of this run (after --set overrides), read from " << scene.file << "\n"
       << scene.effective_toml << "\n";
   }
   auto engine = make_engine(backend, setup, ps);
+  EngineState resumed;
+  std::vector<double> snapshot_times;
+  double resume_time = -1;
+  if (opt.resume) {
+    resumed = read_checkpoint((out / "checkpoint.h5").string(), snapshot_times);
+    engine->restore_state(resumed);
+    resume_time = resumed.time;
+  }
   std::vector<std::unique_ptr<Observer>> observers;
-  if (make_observers) observers = make_observers(scene, setup, opt.out_dir);
+  if (make_observers) observers = make_observers(scene, setup, opt.out_dir, resume_time);
   std::unique_ptr<SnapshotWriter> snaps;
   if (opt.write_snapshots && scene.output.snapshot_interval > 0)
-    snaps = std::make_unique<SnapshotWriter>((fs::path(opt.out_dir) / "snapshots").string());
+    snaps = opt.resume ? std::make_unique<SnapshotWriter>((out / "snapshots").string(), snapshot_times, ps.size())
+                       : std::make_unique<SnapshotWriter>((out / "snapshots").string());
 
   RunResult res;
   res.backend = engine->backend();
@@ -110,29 +120,66 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   const auto t0 = clock::now();
   auto wall = [&] { return std::chrono::duration<double>(clock::now() - t0).count(); };
   Progress progress(setup.t_end, scene.output.progress_interval, opt.quiet);
-  double next_probe = 0, next_snap = 0;
-  long clamped = 0;
-  double last_snap = -1;
   const double eps = 1e-12;
-  double last_observe = -1;
+  // Output schedules; a resumed run replays them to the same floating-point values.
+  double next_probe = 0, next_snap = 0, next_ckpt = 0;
+  const double ckpt_dt = scene.run.checkpoint_interval;
+  auto advance = [&](double& next, double interval, double t) {
+    while (next <= t + eps) next += interval;
+  };
+  if (opt.resume) {
+    advance(next_probe, scene.output.probe_interval, resume_time);
+    if (scene.output.snapshot_interval > 0) advance(next_snap, scene.output.snapshot_interval, resume_time);
+    if (ckpt_dt > 0) advance(next_ckpt, ckpt_dt, resume_time);
+  } else if (ckpt_dt > 0) {
+    next_ckpt = ckpt_dt;
+  }
+  long clamped = 0, clamped_in_a_row = 0;
+  double last_snap = opt.resume && !snapshot_times.empty() ? snapshot_times.back() : -1;
+  double last_observe = opt.resume ? resume_time : -1;
+  HostSnapshot last_good;
+  const std::int64_t out_allowed = std::int64_t(setup.max_out_fraction * double(ps.n_fluid));
   auto observe = [&](bool force) {
     if (force || engine->time() >= next_probe - eps) {
       for (auto& o : observers) o->observe(*engine);
       last_observe = engine->time();
-      while (next_probe <= engine->time() + eps) next_probe += scene.output.probe_interval;
+      advance(next_probe, scene.output.probe_interval, engine->time());
+      // Watchdog, at every observation: particles that left the domain.
+      const std::int64_t out_now = engine->count_out();
+      if (out_now > out_allowed)
+        throw NumericalBlowUp(fmt::format(
+            "watchdog: {} particles left the domain (more than {} = {} of the fluid) by step {}, t = {} s; "
+            "probable cause: fluid escaping through a wall (too few layers, or a gap) or an open domain "
+            "too small for the flow",
+            out_now, out_allowed, setup.max_out_fraction, engine->steps(), engine->time()));
+      last_good = engine->snapshot();
     }
     if (snaps && (force || engine->time() >= next_snap - eps)) {
-      snaps->write(engine->snapshot());
+      snaps->write(last_observe == engine->time() ? last_good : engine->snapshot());
       last_snap = engine->time();
-      while (next_snap <= engine->time() + eps) next_snap += scene.output.snapshot_interval;
+      advance(next_snap, scene.output.snapshot_interval, engine->time());
+    }
+    if (ckpt_dt > 0 && engine->time() >= next_ckpt - eps) {
+      write_checkpoint((out / "checkpoint.h5").string(), engine->save_state(),
+                       snaps ? snaps->times() : std::vector<double>{});
+      advance(next_ckpt, ckpt_dt, engine->time());
     }
   };
   try {
-    observe(true);
+    if (!opt.resume) observe(true);
     while (engine->time() < setup.t_end - eps) {
       if (setup.max_steps && engine->steps() >= *setup.max_steps) break;
       const StepReport r = engine->step();
-      if (r.dt_clamped) ++clamped;
+      if (r.dt_clamped) {
+        ++clamped;
+        if (++clamped_in_a_row >= setup.dt_collapse_steps)
+          throw NumericalBlowUp(fmt::format(
+              "watchdog: the time step collapsed: {} consecutive steps at dt_min = {:.3g} s, up to step {}, t = {} s; "
+              "probable cause: particles colliding at high speed or a viscosity too large for dt_min",
+              clamped_in_a_row, setup.dt_min, engine->steps(), engine->time()));
+      } else {
+        clamped_in_a_row = 0;
+      }
       observe(false);
       progress.update(engine->time(), engine->steps(), wall());
     }
@@ -140,6 +187,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   } catch (const NumericalBlowUp& e) {
     res.error = e.what();
     fmt::print(stderr, "\nerror: {}\n", e.what());
+    // Keep the last good state and the failed one, for ParaView and for a post-mortem.
+    if (!last_good.position.empty()) SnapshotWriter((out / "last_good").string()).write(last_good);
+    SnapshotWriter((out / "failed").string()).write(engine->snapshot());
+    fmt::print(stderr, "wrote {} (t = {} s) and {}\n", (out / "last_good").string(), last_good.time,
+               (out / "failed").string());
   }
   progress.update(engine->time(), engine->steps(), wall(), true);
   progress.finish();
@@ -168,6 +220,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   j["wall_seconds"] = res.wall_seconds;
   j["particle_steps_per_second"] = res.particle_steps_per_second;
   j["dt_clamped_steps"] = clamped;
+  if (opt.resume) j["resumed_from_time_s"] = resume_time;
   j["active_effects"] = setup.active_effects();
   j["bytes_per_particle"] = engine->bytes_per_particle();
   j["backend"] = res.backend;

@@ -27,6 +27,7 @@ struct RunOptions {
   std::string backend = "auto";   // auto | cpu | cuda (overrides scene.run.backend unless empty)
   bool write_snapshots = true;
   bool quiet = false;
+  bool resume = false;            // continue from out_dir/checkpoint.h5 (scene = out_dir/scene.toml)
 };
 
 struct RunResult {
@@ -49,8 +50,9 @@ struct SceneReport {
 SceneReport check_scene(const Scene& scene);
 
 // Observers are made after the output directory exists (they may open files in it).
-using ObserverFactory = std::function<std::vector<std::unique_ptr<Observer>>(const Scene&, const SolverSetup&,
-                                                                             const std::string& out_dir)>;
+// resume_time < 0 for a fresh run; else the time of the checkpoint the run continues from.
+using ObserverFactory = std::function<std::vector<std::unique_ptr<Observer>>(
+    const Scene&, const SolverSetup&, const std::string& out_dir, double resume_time)>;
 
 RunResult run_scene(const Scene& scene, const RunOptions& options, const ObserverFactory& observers = {});
 

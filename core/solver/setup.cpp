@@ -81,6 +81,9 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.max_steps = scene.run.max_steps;
   s.domain = scene.domain;
   s.boundary = ph.boundary;
+  s.density_band = scene.run.density_band;
+  s.max_out_fraction = scene.run.max_out_fraction;
+  s.dt_collapse_steps = scene.run.dt_collapse_steps;
   s.motion = ImposedMotion(scene.bodies);
   for (int a = 0; a < 3; ++a) {
     if (!s.domain.periodic[a]) continue;

@@ -38,6 +38,9 @@ struct SolverSetup {
   DomainSpec domain;
   ImposedMotion motion;
   std::string boundary = "dbc";
+  double density_band = 0.3;
+  double max_out_fraction = 0.01;
+  long dt_collapse_steps = 100;
 
   // Names of the active effects, for the run log and summary.json.
   std::vector<std::string> active_effects() const;

@@ -57,8 +57,8 @@ class Watch final : public Observer {
 
 // Scene probes plus a Watch.
 inline ObserverFactory probes_and(std::function<void(EngineBase&, const SolverSetup&)> f) {
-  return [f](const Scene& sc, const SolverSetup& s, const std::string& dir) {
-    auto v = validation::scene_probes()(sc, s, dir);
+  return [f](const Scene& sc, const SolverSetup& s, const std::string& dir, double resume_time) {
+    auto v = validation::scene_probes()(sc, s, dir, resume_time);
     v.push_back(std::make_unique<Watch>([f, s](EngineBase& e) { f(e, s); }));
     return v;
   };
