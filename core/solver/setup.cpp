@@ -85,6 +85,20 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.max_out_fraction = scene.run.max_out_fraction;
   s.dt_collapse_steps = scene.run.dt_collapse_steps;
   s.motion = ImposedMotion(scene.bodies);
+  // Every particle must start inside the domain (wall layers included): one that does not
+  // would be counted as lost at the first step.
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const auto& x = particles.position[i];
+    for (int a = 0; a < 3; ++a) {
+      if (s.dim == 2 && a == 1) continue;
+      if (x[a] < s.domain.min[a] || x[a] > s.domain.max[a])
+        throw SceneError(scene.file, 0, "domain",
+                         std::string("a ") + (particles.code[i] == kFluid ? "fluid" : "wall") +
+                             " particle starts outside the domain, at (" + std::to_string(x[0]) + ", " +
+                             std::to_string(x[1]) + ", " + std::to_string(x[2]) + ") m; enlarge domain.min/max on " +
+                             "xyz"[a] + " (wall layers sit up to (layers - 1/2) dp behind the wall surface)");
+    }
+  }
   for (int a = 0; a < 3; ++a) {
     if (!s.domain.periodic[a]) continue;
     const double len = s.domain.max[a] - s.domain.min[a];
