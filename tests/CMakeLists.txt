@@ -22,6 +22,8 @@ breach_test_exe(breach_unit_tests unit
   ${CMAKE_CURRENT_SOURCE_DIR}/boundaries/*.cpp)
 breach_test_exe(breach_validation_tests validation
   ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
+breach_test_exe(breach_stability_tests stability
+  ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
 breach_test_exe(breach_gpu_tests gpu
   ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
 
