@@ -19,7 +19,8 @@ endfunction()
 breach_test_exe(breach_unit_tests unit
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/boundaries/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/boundaries/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/rheology/*.cpp)
 breach_test_exe(breach_validation_tests validation
   ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
 breach_test_exe(breach_gpu_tests gpu
