@@ -88,6 +88,8 @@ target_link_libraries(breach_core PUBLIC
   Eigen3::Eigen CGAL::CGAL tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   ${HDF5_C_LIBRARIES})
 target_include_directories(breach_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
+# core/app/ sources other than main.cpp (e.g. rheology_command.cpp) use CLI11 (header-only).
+target_link_libraries(breach_core PRIVATE CLI11::CLI11)
 
 if(BREACH_HAVE_CUDA)
   file(GLOB_RECURSE BREACH_CUDA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cu)
