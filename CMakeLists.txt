@@ -77,7 +77,8 @@ file(GLOB_RECURSE BREACH_CORE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/boundaries/*.cpp
   ${PROJECT_SOURCE_DIR}/rheology/*.cpp
   ${PROJECT_SOURCE_DIR}/validation/*.cpp)
-list(FILTER BREACH_CORE_SOURCES EXCLUDE REGEX ".*/core/app/main\\.cpp$")
+# core/app/ is the top floor (the command line): it goes into the executable only.
+list(FILTER BREACH_CORE_SOURCES EXCLUDE REGEX ".*/core/app/.*")
 
 add_library(breach_core STATIC ${BREACH_CORE_SOURCES})
 target_include_directories(breach_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -88,8 +89,6 @@ target_link_libraries(breach_core PUBLIC
   Eigen3::Eigen CGAL::CGAL tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   ${HDF5_C_LIBRARIES})
 target_include_directories(breach_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
-# core/app/ sources other than main.cpp (e.g. rheology_command.cpp) use CLI11 (header-only).
-target_link_libraries(breach_core PRIVATE CLI11::CLI11)
 
 if(BREACH_HAVE_CUDA)
   file(GLOB_RECURSE BREACH_CUDA_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cu)
@@ -102,7 +101,8 @@ if(BREACH_HAVE_CUDA)
   target_link_libraries(breach_core PUBLIC breach_cuda)
 endif()
 
-add_executable(breach core/app/main.cpp)
+file(GLOB BREACH_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/app/*.cpp)
+add_executable(breach ${BREACH_APP_SOURCES})
 target_link_libraries(breach PRIVATE breach_core CLI11::CLI11)
 target_compile_options(breach PRIVATE ${BREACH_WARNINGS})
 

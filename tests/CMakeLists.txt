@@ -37,6 +37,16 @@ add_test(NAME cli.bad_scene_exits_2_and_writes_nothing
   COMMAND sh -c "rm -rf \"$1\"; $0 run ${CMAKE_CURRENT_SOURCE_DIR}/scene/bad/negative_dp.toml --out \"$1\" 2>\"$1.err\"; rc=$?; cat \"$1.err\"; test $rc -eq 2 && test ! -e \"$1\" && grep -q \"negative_dp.toml:[0-9]*: key 'run.dp'\" \"$1.err\""
           $<TARGET_FILE:breach> ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_scene_out)
 set_tests_properties(cli.bad_scene_exits_2_and_writes_nothing PROPERTIES LABELS unit)
+# breach rheology: the fit recovers the law behind a generated flow curve; a bad file exits 2.
+add_test(NAME cli.rheology_fit_recovers_herschel_bulkley
+  COMMAND breach rheology fit ${PROJECT_SOURCE_DIR}/rheology/data/carbopol_hb_generated_flow_curve.csv
+          --law herschel-bulkley)
+set_tests_properties(cli.rheology_fit_recovers_herschel_bulkley PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "tau_y *= 57\\.1[12][0-9]*.*K *= 15\\.3[45][0-9]*.*n *= 0\\.420")
+add_test(NAME cli.rheology_fit_bad_file_exits_2
+  COMMAND sh -c "$0 rheology fit ${CMAKE_CURRENT_SOURCE_DIR}/scene/bad/negative_dp.toml --law bingham; test $? -eq 2"
+          $<TARGET_FILE:breach>)
+set_tests_properties(cli.rheology_fit_bad_file_exits_2 PROPERTIES LABELS unit)
 # kill -9 a run part-way, resume it, and compare with an uninterrupted run (issue 4).
 add_test(NAME cli.kill_and_resume_is_bitwise
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_and_resume.sh $<TARGET_FILE:breach> ${PROJECT_SOURCE_DIR}

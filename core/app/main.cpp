@@ -2,6 +2,7 @@
 //   breach run SCENE [--out DIR] [--backend auto|cpu|cuda] [--set K=V]...
 //   breach run --resume DIR [--backend ...]
 //   breach check SCENE [--set K=V]...
+//   breach rheology fit|curve ...   (core/app/rheology_command.h)
 //   breach --version
 // Exit codes: 0 success, 1 run failure (numerical blow-up, I/O), 2 bad input (scene error).
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/app/rheology_command.h"
 #include "core/scene/scene_reader.h"
 #include "core/solver/engine_base.h"
 #include "core/solver/run.h"
@@ -83,7 +85,11 @@ int main(int argc, char** argv) {
   check->add_option("scene", scene, "Scene file (TOML)")->required();
   check->add_option("--set", sets, "Override a scene key (repeatable)");
 
+  int rheology_exit = 0;
+  breach::add_rheology_commands(app, rheology_exit);
+
   CLI11_PARSE(app, argc, argv);
+  if (app.got_subcommand("rheology")) return rheology_exit;
   try {
     if (*run) return cmd_run(scene, sets, out, backend, resume);
     if (*check) return cmd_check(scene, sets);

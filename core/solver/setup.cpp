@@ -91,7 +91,8 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
     const auto& x = particles.position[i];
     for (int a = 0; a < 3; ++a) {
       if (s.dim == 2 && a == 1) continue;
-      if (x[a] < s.domain.min[a] || x[a] > s.domain.max[a])
+      const double tol = 1e-6 * s.dp;
+      if (x[a] < s.domain.min[a] - tol || x[a] > s.domain.max[a] + tol)
         throw SceneError(scene.file, 0, "domain",
                          std::string("a ") + (particles.code[i] == kFluid ? "fluid" : "wall") +
                              " particle starts outside the domain, at (" + std::to_string(x[0]) + ", " +

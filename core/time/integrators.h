@@ -102,7 +102,7 @@ struct VerletUpdate {
       const real rho = euler ? v.w + dt * a.w : vp.w + real(2) * dt * a.w;
       out = Real4{0, 0, 0, rmax(rho, c.rho0)};
       move_boundary(c, code, p, out);
-      apply_domain(c.domain, p, out);
+      if (is_body(code)) apply_domain(c.domain, p, out);  // fixed walls never move
     }
     vel_rho_prev[i] = v;
     vel_rho[i] = out;
@@ -169,7 +169,7 @@ struct SymplecticCorrector {
     } else {
       out = Real4{0, 0, 0, rmax(rho, c.rho0)};
       move_boundary(c, code, p, out);
-      apply_domain(c.domain, p, out);
+      if (is_body(code)) apply_domain(c.domain, p, out);  // fixed walls never move
     }
     pos[i] = p;
     vel_rho[i] = out;
