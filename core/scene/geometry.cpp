@@ -260,9 +260,21 @@ ParticleSet build_particles(const Scene& scene_in) {
     if (!(scene.domain.dim == 2 && a == 1)) scene.domain.min[a] += 0.5 * scene.run.dp;
   for (auto& f : scene.fluids)
     if (f.shape.kind == ShapeKind::box) f.shape = grown(f.shape, -0.5 * scene.run.dp, scene.domain.dim);
-  for (auto& w : scene.walls)
-    if (w.shape.kind == ShapeKind::box)
-      w.shape = grown(w.shape, (w.side == "outside" ? 0.5 : -0.5) * scene.run.dp, scene.domain.dim);
+  for (auto& w : scene.walls) {
+    if (w.shape.kind != ShapeKind::box) continue;
+    w.shape = grown(w.shape, (w.side == "outside" ? 0.5 : -0.5) * scene.run.dp, scene.domain.dim);
+    if (w.side != "outside") continue;
+    // An open face of an outside shell ends at the last cell centre inside the box (dp/2
+    // in from the face), not dp/2 beyond it: the side walls of an open-top tank stop at its
+    // rim, and a channel open at both ends tiles a periodic axis exactly.
+    for (const auto& f : w.open_faces) {
+      if (f.size() != 2) continue;  // malformed names are reported by the node builder
+      const int a = f[1] - 'x';
+      if (a < 0 || a > 2 || (scene.domain.dim == 2 && a == 1)) continue;
+      if (f[0] == '+') w.shape.max[a] -= scene.run.dp;
+      else if (f[0] == '-') w.shape.min[a] += scene.run.dp;
+    }
+  }
   return build_particles_on_nodes(scene);
 }
 
