@@ -58,7 +58,7 @@ foreach(case ${BREACH_CASES})
   get_filename_component(case_name ${case} NAME_WE)
   add_test(NAME smoke.${case_name}
     COMMAND breach run ${case} --backend cpu --out ${CMAKE_CURRENT_BINARY_DIR}/smoke/${case_name}
-            --set run.max_steps=2 --set run.dp=0.02)
+            --set run.max_steps=2)
   set_tests_properties(smoke.${case_name} PROPERTIES LABELS unit)
 endforeach()
 

@@ -41,7 +41,7 @@ TEST(Poiseuille, NewtonianWithDbcWallsReported) {
   std::printf("Poiseuille (Newtonian, DBC, dp = b/20): L2 error %.4f of the centreline speed; centreline %.4f m/s "
               "vs exact %.4f m/s\n",
               l2, umax_sim, umax_exact);
-  // Measured 7.4 % (README.md); the bound catches a regression, it is not the target.
+  // Measured 7.3 % (README.md); the bound catches a regression, it is not the target.
   EXPECT_LT(l2, 0.10);
   EXPECT_GT(umax_sim, umax_exact);  // DBC slips: the flow is faster than the no-slip solution
 }
