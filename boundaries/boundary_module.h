@@ -25,6 +25,10 @@ struct BoundaryPairRule {
   bool ddt_off_near_boundary = true;
   // Boundary particles integrate continuity over their fluid neighbours (DBC).
   bool boundary_continuity = true;
+  // Non-Newtonian terms see a wall neighbour at the mirrored velocity 2 v_b - v_i (DBC: the
+  // wall particle carries the wall's velocity; PHYSICS.md 11, pitfall 2). A module whose
+  // boundary particles already carry an extrapolated no-slip velocity (mDBC) sets false.
+  bool wall_velocity_mirror = true;
 };
 
 // What a module sees in prepare(): the sorted particle arrays of the backend in use.

@@ -150,6 +150,23 @@ BiViscosity::Params make_params<BiViscosity>(const RheologySpec& s) {
   return {get(s, "tau_c"), get(s, "K"), get(s, "n"), get(s, "B")};
 }
 
+AnyLaw make_any_law(const RheologySpec& spec) {
+  validate(spec);
+  AnyLaw a;
+  a.id = law_id(spec.law);
+  a.clamped = spec.eta_max.has_value();
+  a.eta_max = a.clamped ? real(*spec.eta_max) : real(0);
+  switch (a.id) {
+    case LawId::newtonian: a.newtonian = make_params<Newtonian>(spec); break;
+    case LawId::power_law: a.power_law = make_params<PowerLaw>(spec); break;
+    case LawId::bingham: a.bingham = make_params<Bingham>(spec); break;
+    case LawId::herschel_bulkley: a.herschel_bulkley = make_params<HerschelBulkley>(spec); break;
+    case LawId::herschel_bulkley_papanastasiou: a.hbp = make_params<HerschelBulkleyPapanastasiou>(spec); break;
+    case LawId::bi_viscosity: a.bi_viscosity = make_params<BiViscosity>(spec); break;
+  }
+  return a;
+}
+
 double apparent_viscosity(const RheologySpec& spec, double rate) {
   return visit_law(spec, [rate](auto law, const auto& p) { return double(decltype(law)::apparent_viscosity(real(rate), p)); });
 }

@@ -15,17 +15,18 @@
 #include <string_view>
 #include <vector>
 
+#include "rheology/any_law.h"
 #include "rheology/bi_viscosity.h"
 #include "rheology/bingham.h"
 #include "rheology/clamped.h"
 #include "rheology/herschel_bulkley.h"
 #include "rheology/herschel_bulkley_papanastasiou.h"
+#include "rheology/law_id.h"
 #include "rheology/newtonian.h"
 #include "rheology/power_law.h"
 
 namespace breach::rheology {
 
-enum class LawId { newtonian, power_law, bingham, herschel_bulkley, herschel_bulkley_papanastasiou, bi_viscosity };
 
 enum class Bound { positive, non_negative };  // value > 0, value >= 0
 
@@ -95,6 +96,9 @@ auto visit_law(const RheologySpec& spec, F&& f) {
   }
   throw std::logic_error("visit_law: unknown LawId");
 }
+
+// The solver's run-time form of a spec (validates it; std::invalid_argument).
+AnyLaw make_any_law(const RheologySpec& spec);
 
 // Host dispatch for tools and tests: the law's apparent (dynamic) viscosity, Pa s, and stress,
 // Pa, at shear rate gamma_dot (1/s), evaluated in working precision (float) by the same

@@ -188,6 +188,11 @@ void SnapshotWriter::write(const HostSnapshot& s) {
     write_dataset(f.get(), "velocity", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, velocity.data(), n, 3, "m/s", file);
     write_dataset(f.get(), "density", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, density.data(), n, 1, "kg/m^3", file);
     write_dataset(f.get(), "pressure", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, s.pressure.data(), n, 1, "Pa", file);
+    if (s.viscosity.size() == n && s.shear_rate.size() == n) {
+      write_dataset(f.get(), "viscosity", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, s.viscosity.data(), n, 1, "Pa s", file);
+      write_dataset(f.get(), "shear_rate", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, s.shear_rate.data(), n, 1, "1/s", file);
+      rheology_fields_ = true;
+    }
     write_dataset(f.get(), "code", H5T_STD_I32LE, H5T_NATIVE_INT32, s.code.data(), n, 1, nullptr, file);
     write_dataset(f.get(), "id", H5T_STD_U32LE, H5T_NATIVE_UINT32, id.data(), n, 1, nullptr, file);
     write_scalar_attribute(f.get(), "time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, s.time, file);
@@ -251,6 +256,10 @@ void SnapshotWriter::write_xdmf() const {
     x += attribute("velocity", true, "Float");
     x += attribute("density", false, "Float");
     x += attribute("pressure", false, "Float");
+    if (rheology_fields_) {
+      x += attribute("viscosity", false, "Float");
+      x += attribute("shear_rate", false, "Float");
+    }
     x += attribute("code", false, "Int");
     x += attribute("id", false, "UInt");
     x += "      </Grid>\n";

@@ -20,6 +20,9 @@ struct HostSnapshot {
   std::vector<Real4> velocity_density;  // vx, vy, vz (m/s), w = density (kg/m^3)
   std::vector<float> pressure;       // Pa
   std::vector<std::int32_t> code;    // particle code
+  // Non-Newtonian runs only (empty otherwise): apparent dynamic viscosity (Pa s) and shear
+  // rate sqrt(2 D:D) (1/s) of the last strain-rate pass; 0 for boundary particles.
+  std::vector<float> viscosity, shear_rate;
   std::size_t size() const { return position.size(); }
 };
 
@@ -46,6 +49,7 @@ class SnapshotWriter {
   void write_xdmf() const;
   std::string dir_;
   std::vector<Entry> entries_;
+  bool rheology_fields_ = false;  // snapshots carry viscosity and shear_rate (one scene: all do)
 };
 
 // A probe series: a CSV file with header `time_s,<quantity>` flushed after every row, so a

@@ -10,6 +10,13 @@
 //   laminar visc.      Lo & Shao (2002), a_i += sum_j m_j 4 nu (r.gradW)/((rho_i+rho_j)(r^2+eta^2)) v_ij (3.2)
 //   SPS                Dalrymple & Rogers (2006), a_i += sum_j m_j (tau_i/rho_i^2 + tau_j/rho_j^2) grad W (3.2)
 //   Molteni-Colagrossi (2009) and Fourtakas et al. (2019) density diffusion          (section 4)
+//   non-Newtonian      the material's law (rheology/any_law.h) at the shear rate gamma_dot =
+//                      sqrt(2 D:D), estimated per particle (SPH route, StrainRatePass) or per
+//                      pair (FDA route), entering momentum in the Morris form
+//                        a_i += sum_j m_j (mu_i + mu_j)/(rho_i rho_j) (r.gradW)/(r^2+eta^2) v_ij
+//                      or the constitutive form a_i += sum_j m_j (S_i + S_j).gradW, S = 2 mu D/rho^2
+//                      (3.3). A wall neighbour enters with the mirrored velocity 2 v_wall - v_i
+//                      (when the boundary rule says so) and with the fluid particle's mu or S.
 // Boundary particles (DBC family) take part as ordinary neighbours; a boundary particle i
 // sums continuity over its fluid neighbours only. How they enter is the boundary module's
 // pair rule (boundaries/boundary_module.h), passed here as data, never as a type switch.
@@ -22,6 +29,7 @@
 #include "core/neighbours/cell_grid.h"
 #include "core/physics/eos_tait.h"
 #include "core/scene/scene.h"
+#include "rheology/any_law.h"
 
 namespace breach {
 
@@ -37,12 +45,32 @@ struct InteractionParams {
   real ddt_gz;                  // rho0 |g| / B (Fourtakas hydrostatic correction)
   real tensile_coef_pos, tensile_coef_neg;  // 0.01 and 0.2 (Monaghan 2000)
   BoundaryPairRule rule;
+  // Non-Newtonian only: the law, and the two run-time switches (uniform across particles).
+  rheology::AnyLaw law;
+  int fda;           // 1: pairwise shear rate (FDA), 0: per-particle SPH velocity gradient
+  int constitutive;  // 1: constitutive (stress-divergence) form, 0: Morris form
 };
 
-// Symmetric SPS stress tau/rho per particle, six components xx, xy, xz, yy, yz, zz.
-struct SpsTensor {
+// A symmetric tensor per particle, six components xx, xy, xz, yy, yz, zz: the SPS stress
+// tau/rho^2, or the non-Newtonian viscous stress 2 mu D / rho^2 of the constitutive form.
+struct SymTensor {
   real xx, xy, xz, yy, yz, zz;
 };
+
+BREACH_HD Vec3 sym_dot(const SymTensor& t, Vec3 g) {
+  return Vec3{t.xx * g.x + t.xy * g.y + t.xz * g.z, t.xy * g.x + t.yy * g.y + t.yz * g.z,
+              t.xz * g.x + t.yz * g.y + t.zz * g.z};
+}
+BREACH_HD SymTensor sym_add(const SymTensor& a, const SymTensor& b) {
+  return SymTensor{a.xx + b.xx, a.xy + b.xy, a.xz + b.xz, a.yy + b.yy, a.yz + b.yz, a.zz + b.zz};
+}
+
+// The shear rate sqrt(2 D:D) of the pairwise (FDA) estimate grad v ~ v_ij (x) r_ij / r^2:
+// with D its symmetric, traceless part, 2 D:D = |v_ij|^2 / r^2 + (v_ij.r_ij)^2 / (3 r^4).
+BREACH_HD real pair_shear_rate(Vec3 vij, Vec3 r, real r2) {
+  const real vr = dot(vij, r);
+  return sqrtf(norm2(vij) / r2 + vr * vr / (real(3) * r2 * r2));
+}
 
 template <class Kernel, ViscosityKind Visc, DensityDiffusionKind Ddt>
 struct ForcePass {
@@ -50,9 +78,11 @@ struct ForcePass {
   Kernel kernel;
   const Real4* pos;
   const Real4* vel_rho;
-  const SpsTensor* sps;  // only with laminar_sps
+  const SymTensor* sps;  // laminar_sps: SPS stress; non-Newtonian constitutive (SPH route): 2 mu D / rho^2
+  const real* nu_i;      // non-Newtonian SPH route: apparent kinematic viscosity per particle
   Real4* ace_drho;       // out: acceleration without gravity (xyz), drho/dt (w)
   real* visc_dt;         // out: max_j h v_ij.r_ij / (r^2 + eta^2)
+  real* nu_pair_max;     // out, non-Newtonian FDA route: max_j of the pair's kinematic viscosity
 
   BREACH_HD void operator()(int i) const {
     const Real4 pi4 = pos[i];
@@ -71,8 +101,15 @@ struct ForcePass {
     real tensile_i = 0;
     if constexpr (Kernel::has_tensile_correction)
       tensile_i = (p_i > 0 ? p.tensile_coef_pos : p.tensile_coef_neg) * fabsf(p_i) / (rho_i * rho_i);
-    SpsTensor tau_i{};
+    SymTensor tau_i{};
     if constexpr (Visc == ViscosityKind::laminar_sps) tau_i = sps[i];
+    real mu_i = 0, nu_pair = 0;
+    if constexpr (Visc == ViscosityKind::non_newtonian) {
+      if (fluid_i && !p.fda) {
+        mu_i = nu_i[i] * rho_i;
+        if (p.constitutive) tau_i = sps[i];
+      }
+    }
 
     Vec3 acc{0, 0, 0};
     real drho = 0, ddt = 0, visc_max = 0;
@@ -115,13 +152,39 @@ struct ForcePass {
           const real pi_ij = -alpha * p.cbar * mu / (real(0.5) * (rho_i + rho_j));
           acc -= (m_j * pi_ij) * gw;
         }
+      } else if constexpr (Visc == ViscosityKind::non_newtonian) {
+        // The wall's velocity enters mirrored: v_i - (2 v_wall - v_i) = 2 (v_i - v_wall).
+        const Vec3 vv = (!fluid_j && p.rule.wall_velocity_mirror) ? real(2) * vij : vij;
+        const real inv_rr = real(1) / (rho_i * rho_j);
+        if (!p.fda) {
+          if (p.constitutive) acc += m_j * sym_dot(fluid_j ? sym_add(tau_i, sps[j]) : sym_add(tau_i, tau_i), gw);
+          else {
+            const real mu_j = fluid_j ? nu_i[j] * rho_j : mu_i;
+            // Pair viscosity 2 mu_i mu_j / (mu_i + mu_j) (harmonic mean, Cleary 1998): across a
+            // plug edge, where mu jumps by orders of magnitude, the arithmetic mean would let
+            // the plug's viscosity drag the sheared layer within a kernel support of it.
+            const real mu_sum = mu_i + mu_j;
+            const real mu_pair = mu_sum > 0 ? real(2) * mu_i * mu_j / mu_sum : real(0);
+            acc += (m_j * real(2) * mu_pair * inv_rr * (fr * r2) * inv_r2e) * vv;
+          }
+        } else {
+          const real mu_ij = p.law.apparent_viscosity(pair_shear_rate(vv, r, r2));
+          nu_pair = rmax(nu_pair, mu_ij / rho_i);
+          if (p.constitutive) {
+            // 2 mu_ij D_ij . grad W = mu_ij f (v + (v.r) r / (3 r^2)), D_ij traceless (PHYSICS.md 3.3;
+            // DualSPHysics' form, which is not consistent: see rheology/conventions.md)
+            acc += (m_j * mu_ij * inv_rr * fr) * (vv + (dot(vv, r) / (real(3) * r2)) * r);
+          } else {
+            acc += (m_j * real(2) * mu_ij * inv_rr * (fr * r2) * inv_r2e) * vv;
+          }
+        }
       } else {
         acc += (m_j * real(4) * p.nu * (fr * r2) * inv_r2e / (rho_i + rho_j)) * vij;
         if constexpr (Visc == ViscosityKind::laminar_sps) {
-          SpsTensor t = tau_i;
+          SymTensor t = tau_i;
           if (fluid_j) {
-            const SpsTensor tj = sps[j];
-            t = SpsTensor{t.xx + tj.xx, t.xy + tj.xy, t.xz + tj.xz, t.yy + tj.yy, t.yz + tj.yz, t.zz + tj.zz};
+            const SymTensor tj = sps[j];
+            t = SymTensor{t.xx + tj.xx, t.xy + tj.xy, t.xz + tj.xz, t.yy + tj.yy, t.yz + tj.yz, t.zz + tj.zz};
           }
           acc += m_j * Vec3{t.xx * gw.x + t.xy * gw.y + t.xz * gw.z,
                             t.xy * gw.x + t.yy * gw.y + t.yz * gw.z,
@@ -155,6 +218,65 @@ struct ForcePass {
     }
     ace_drho[i] = Real4{acc.x, acc.y, acc.z, drho};
     visc_dt[i] = visc_max;
+    if constexpr (Visc == ViscosityKind::non_newtonian)
+      if (p.fda) nu_pair_max[i] = nu_pair;
+  }
+};
+
+// Non-Newtonian, SPH route (PHYSICS.md 3.3): the velocity gradient
+//   (grad v)_ab = sum_j V_j (v_j - v_i)_a d_b W_ij,   wall neighbours at 2 v_wall - v_i,
+// its deviatoric symmetric part D, the shear rate sqrt(2 D:D), the law's viscosity mu_i and,
+// for the constitutive form, S_i = 2 mu_i D_i / rho_i^2. A pass before the force pass.
+template <class Kernel>
+struct StrainRatePass {
+  GridView grid;
+  Kernel kernel;
+  real mass_fluid, mass_bound;
+  rheology::AnyLaw law;
+  int mirror;        // the boundary rule's wall_velocity_mirror
+  int constitutive;  // also write S_i
+  const Real4* pos;
+  const Real4* vel_rho;
+  real* nu;          // out: kinematic apparent viscosity mu_i / rho_i, m^2/s (0 for walls)
+  real* rate;        // out: shear rate, 1/s
+  SymTensor* stress; // out (constitutive only): 2 mu_i D_i / rho_i^2
+
+  BREACH_HD void operator()(int i) const {
+    const Real4 pi4 = pos[i];
+    if (!is_fluid(code_of(pi4))) {
+      nu[i] = 0;
+      rate[i] = 0;
+      if (constitutive) stress[i] = SymTensor{};
+      return;
+    }
+    const Real4 vi4 = vel_rho[i];
+    const Vec3 vi = xyz(vi4);
+    real gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
+    for_each_neighbour(grid, pos, xyz(pi4), [&](int j, Vec3 r, real r2) {
+      const Real4 vj4 = vel_rho[j];
+      const bool fluid_j = is_fluid(code_of(pos[j]));
+      const real m_j = fluid_j ? mass_fluid : mass_bound;
+      const Vec3 gw = kernel.f(sqrtf(r2)) * r;
+      Vec3 vji = xyz(vj4) - vi;
+      if (!fluid_j && mirror) vji = real(2) * vji;
+      const real vol = m_j / vj4.w;
+      gxx += vol * vji.x * gw.x; gxy += vol * vji.x * gw.y; gxz += vol * vji.x * gw.z;
+      gyx += vol * vji.y * gw.x; gyy += vol * vji.y * gw.y; gyz += vol * vji.y * gw.z;
+      gzx += vol * vji.z * gw.x; gzy += vol * vji.z * gw.y; gzz += vol * vji.z * gw.z;
+    });
+    const real tr3 = (gxx + gyy + gzz) / real(3);
+    const real dxx = gxx - tr3, dyy = gyy - tr3, dzz = gzz - tr3;
+    const real dxy = real(0.5) * (gxy + gyx), dxz = real(0.5) * (gxz + gzx), dyz = real(0.5) * (gyz + gzy);
+    const real dd = dxx * dxx + dyy * dyy + dzz * dzz + real(2) * (dxy * dxy + dxz * dxz + dyz * dyz);
+    const real g = sqrtf(real(2) * dd);
+    const real mu = law.apparent_viscosity(g);
+    const real rho = vi4.w;
+    nu[i] = mu / rho;
+    rate[i] = g;
+    if (constitutive) {
+      const real c = real(2) * mu / (rho * rho);
+      stress[i] = SymTensor{c * dxx, c * dxy, c * dxz, c * dyy, c * dyz, c * dzz};
+    }
   }
 };
 
@@ -169,12 +291,12 @@ struct SpsPass {
   real blin;  // (2/3) C_I Delta^2
   const Real4* pos;
   const Real4* vel_rho;
-  SpsTensor* sps;
+  SymTensor* sps;
 
   BREACH_HD void operator()(int i) const {
     const Real4 pi4 = pos[i];
     if (!is_fluid(code_of(pi4))) {
-      sps[i] = SpsTensor{};
+      sps[i] = SymTensor{};
       return;
     }
     const Real4 vi4 = vel_rho[i];
@@ -201,7 +323,7 @@ struct SpsPass {
     // tau/rho = 2 nu_t (S - tr(S)/3 I) - (2/3) C_I Delta^2 |S|^2 I
     const real rho = vi4.w;
     const real inv_rho = real(1) / rho;  // stored as tau/rho^2 for the symmetric sum
-    SpsTensor t;
+    SymTensor t;
     t.xx = (real(2) * nu_t * (sxx - tr3) - iso) * inv_rho;
     t.yy = (real(2) * nu_t * (syy - tr3) - iso) * inv_rho;
     t.zz = (real(2) * nu_t * (szz - tr3) - iso) * inv_rho;

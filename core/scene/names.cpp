@@ -16,6 +16,7 @@ const char* to_string(ViscosityKind k) {
     case ViscosityKind::artificial: return "artificial";
     case ViscosityKind::laminar: return "laminar";
     case ViscosityKind::laminar_sps: return "laminar+sps";
+    case ViscosityKind::non_newtonian: return "non-newtonian";
   }
   return "?";
 }
@@ -34,6 +35,22 @@ const char* to_string(IntegratorKind k) {
   switch (k) {
     case IntegratorKind::verlet: return "verlet";
     case IntegratorKind::symplectic: return "symplectic";
+  }
+  return "?";
+}
+
+const char* to_string(ShearRateKind k) {
+  switch (k) {
+    case ShearRateKind::sph: return "sph";
+    case ShearRateKind::fda: return "fda";
+  }
+  return "?";
+}
+
+const char* to_string(ViscousForm k) {
+  switch (k) {
+    case ViscousForm::morris: return "morris";
+    case ViscousForm::constitutive: return "constitutive";
   }
   return "?";
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -41,9 +42,15 @@ class SceneError : public std::runtime_error {
 };
 
 enum class KernelKind { wendland, cubic };
-enum class ViscosityKind { artificial, laminar, laminar_sps };
+// non_newtonian is not a scene choice: a material with a law other than "newtonian" selects
+// it (with physics.viscosity = "laminar").
+enum class ViscosityKind { artificial, laminar, laminar_sps, non_newtonian };
 enum class DensityDiffusionKind { none, molteni, fourtakas, fourtakas_full };
 enum class IntegratorKind { verlet, symplectic };
+// Non-Newtonian materials (rheology/): how the shear rate is estimated and how the viscous
+// stress enters momentum (PHYSICS.md 3.3; cases/README.md "Rheology").
+enum class ShearRateKind { sph, fda };
+enum class ViscousForm { morris, constitutive };
 enum class InitialDensity { hydrostatic, uniform };
 enum class ShapeKind { box, mesh };
 enum class ProbeKind { front, height, pressure };
@@ -95,8 +102,14 @@ struct BodySpec {
 struct MaterialSpec {
   std::string name = "water";
   double density = 1000.0;                // rho0, kg/m^3
-  double viscosity = 1.0e-3;              // dynamic viscosity mu, Pa s (laminar term uses mu/rho0)
-  std::string rheology = "newtonian";    // only "newtonian" until the rheology issue lands
+  double viscosity = 1.0e-3;              // Newtonian dynamic viscosity mu, Pa s (laminar term uses mu/rho0)
+  // Viscosity law (rheology/registry.h names): "newtonian" uses `viscosity`; any other law
+  // takes its parameters by name (tau_y [Pa], K [Pa s^n], n, m [s], mu_p [Pa s], tau_c [Pa],
+  // B), and optionally eta_max [Pa s], a cap on the apparent viscosity.
+  std::string rheology = "newtonian";
+  std::map<std::string, double> rheology_params;
+  std::optional<double> eta_max;
+  bool non_newtonian() const { return rheology != "newtonian"; }
 };
 
 struct PhysicsSpec {
@@ -115,6 +128,9 @@ struct PhysicsSpec {
   double density_diffusion_delta = 0.1;
   IntegratorKind integrator = IntegratorKind::symplectic;
   int verlet_steps = 40;
+  ShearRateKind shear_rate = ShearRateKind::sph;  // non-Newtonian only
+  ViscousForm viscous_form = ViscousForm::morris;  // non-Newtonian only
+  double viscous_dt_relaxation = 0.2;     // lambda in dt_nu = h^2 / (lambda nu_max), before the CFL
   double cfl = 0.2;
   std::string boundary = "dbc";
   InitialDensity initial_density = InitialDensity::hydrostatic;
@@ -178,5 +194,7 @@ const char* to_string(ViscosityKind);
 const char* to_string(DensityDiffusionKind);
 const char* to_string(IntegratorKind);
 const char* to_string(ProbeKind);
+const char* to_string(ShearRateKind);
+const char* to_string(ViscousForm);
 
 }  // namespace breach

@@ -14,6 +14,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "rheology/registry.h"
+
 namespace breach {
 namespace {
 
@@ -434,7 +436,8 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
   check_keys(p, {"kernel", "coefh", "hdp", "gravity", "coefsound", "speed_of_sound",
                  "still_water_height", "gamma", "viscosity", "artificial_alpha",
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
-                 "integrator", "verlet_steps", "cfl", "boundary", "initial_density"});
+                 "integrator", "verlet_steps", "cfl", "boundary", "initial_density", "shear_rate",
+                 "viscous_form", "viscous_dt_relaxation"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
                                            {"cubic", KernelKind::cubic}};
   ph.kernel = opt_choice(p, "kernel", kernels).value_or(ph.kernel);
@@ -498,6 +501,14 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
            fmt::format("unknown boundary module '{}'; available: dbc (planned: mdbc, ghost)", *b));
     ph.boundary = *b;
   }
+
+  static const Choices<ShearRateKind> rates{{"sph", ShearRateKind::sph}, {"fda", ShearRateKind::fda}};
+  ph.shear_rate = opt_choice(p, "shear_rate", rates).value_or(ph.shear_rate);
+  static const Choices<ViscousForm> forms{{"morris", ViscousForm::morris},
+                                          {"constitutive", ViscousForm::constitutive}};
+  ph.viscous_form = opt_choice(p, "viscous_form", forms).value_or(ph.viscous_form);
+  ph.viscous_dt_relaxation =
+      opt_number(p, "viscous_dt_relaxation", Range::positive, "").value_or(ph.viscous_dt_relaxation);
 
   static const Choices<InitialDensity> inits{{"hydrostatic", InitialDensity::hydrostatic},
                                              {"uniform", InitialDensity::uniform}};
@@ -572,8 +583,22 @@ Scene Reader::convert(toml::table& doc) {
 
   // Materials.
   for (const Tbl& m : tables(root, "material")) {
-    check_keys(m, {"name", "density", "viscosity", "rheology"});
     MaterialSpec ms;
+    ms.rheology = opt_string(m, "rheology").value_or("newtonian");
+    const rheology::LawInfo* law = nullptr;
+    try {
+      law = &rheology::law_info(rheology::law_id(ms.rheology));
+    } catch (const std::invalid_argument& e) {
+      fail(m.get("rheology"), m.key("rheology"), e.what());
+    }
+    Names law_keys;
+    if (ms.non_newtonian())
+      for (const auto& par : law->parameters) law_keys.push_back(par.name);
+    const Names base = ms.non_newtonian() ? Names{"name", "density", "rheology", "eta_max"}
+                                          : Names{"name", "density", "viscosity", "rheology", "eta_max"};
+    check_keys(m, concat(base, law_keys), {"viscosity", "tau_y", "K", "n", "m", "mu_p", "tau_c", "B"},
+               fmt::format("with rheology = '{}' (its parameters: {})", ms.rheology,
+                           ms.non_newtonian() ? rheology::parameter_list(*law) : "viscosity [Pa s]"));
     ms.name = req_string(m, "name");
     for (std::size_t j = 0; j < sc.materials.size(); ++j)
       if (sc.materials[j].name == ms.name)
@@ -581,10 +606,21 @@ Scene Reader::convert(toml::table& doc) {
              fmt::format("duplicate material name '{}' (also material[{}])", ms.name, j));
     ms.density = opt_number(m, "density", Range::positive, "kg/m^3").value_or(1000.0);
     ms.viscosity = opt_number(m, "viscosity", Range::nonneg, "Pa s").value_or(1.0e-3);
-    ms.rheology = opt_string(m, "rheology").value_or("newtonian");
-    if (ms.rheology != "newtonian")
-      fail(m.get("rheology"), m.key("rheology"),
-           fmt::format("rheology '{}' is not available yet; available: newtonian", ms.rheology));
+    ms.eta_max = opt_number(m, "eta_max", Range::positive, "Pa s");
+    if (ms.non_newtonian()) {
+      for (const auto& par : law->parameters) {
+        const std::string unit = std::string(par.unit) == "-" ? "dimensionless" : par.unit;
+        const Range r = par.bound == rheology::Bound::positive ? Range::positive : Range::nonneg;
+        ms.rheology_params[par.name] =
+            req_number(m, par.name, r, unit.c_str());
+      }
+      rheology::RheologySpec spec{ms.rheology, ms.rheology_params, ms.eta_max};
+      try {
+        rheology::validate(spec);
+      } catch (const std::invalid_argument& e) {
+        fail(m.get("rheology"), m.key("rheology"), e.what());
+      }
+    }
     sc.materials.push_back(ms);
   }
   if (sc.materials.empty()) {

@@ -113,6 +113,8 @@ class Engine;
 namespace passes {
 template <class Exec, class Kernel>
 struct SpsPassLauncher;
+template <class Exec, class Kernel>
+struct StrainRateLauncher;
 }
 
 template <class Exec>
@@ -146,12 +148,28 @@ class Engine final : public EngineBase {
       vel_rho0_.resize(n_);
     }
     if (s_.viscosity == ViscosityKind::laminar_sps) sps_.resize(n_);
+    // Non-Newtonian: the apparent viscosity per particle (SPH route) or per-particle maximum
+    // over pairs (FDA route), the shear rate for output, and the stress of the constitutive
+    // form. A Newtonian scene allocates none of them.
+    if (s_.non_newtonian) {
+      nu_.resize(n_);
+      if (s_.shear_rate == ShearRateKind::sph) {
+        rate_.resize(n_);
+        if (s_.viscous_form == ViscousForm::constitutive) sps_.resize(n_);
+      }
+    }
     boundary_ = make_boundary_module(s_.boundary);
     select_force();
     sort_particles();
     initial_density();
     if (s_.integrator == IntegratorKind::verlet) vel_rho_prev_.copy_from(vel_rho_);
-    dt_next_ = s_.dt_fixed ? *s_.dt_fixed : s_.cfl * s_.h / s_.c0;
+    // First step (Symplectic uses it before any force is known): the acoustic limit and the
+    // viscous one (laminar nu, or the law's viscosity at rest, its largest for every law here).
+    double dt0 = s_.cfl * s_.h / s_.c0;
+    if (s_.viscosity != ViscosityKind::artificial && s_.nu > 0)
+      dt0 = std::min(dt0, s_.cfl * s_.h * s_.h / (s_.viscous_dt_relaxation * s_.nu));
+    if (s_.non_newtonian) dt0 = std::min(dt0, s_.dt_viscous_rest);
+    dt_next_ = s_.dt_fixed ? *s_.dt_fixed : dt0;
   }
 
   // --- EngineBase ---------------------------------------------------------------------
@@ -165,7 +183,7 @@ class Engine final : public EngineBase {
     std::size_t b = pos_.bytes() + vel_rho_.bytes() + id_.bytes() + ace_drho_.bytes() + visc_dt_.bytes() +
                     acc2_.bytes() + vel2_.bytes() + rho_dev_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
-                    vel_rho0_.bytes() + sps_.bytes();
+                    vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes();
     return n_ ? b / n_ : 0;
   }
 
@@ -250,8 +268,19 @@ class Engine final : public EngineBase {
     h.pressure.resize(n_);
     h.code.resize(n_);
     const TaitEos eos = eos_();
+    std::vector<real> nu, rate;
+    if (s_.non_newtonian && s_.shear_rate == ShearRateKind::sph) {
+      nu = nu_.download();
+      rate = rate_.download();
+      h.viscosity.resize(n_);
+      h.shear_rate.resize(n_);
+    }
     for (std::size_t k = 0; k < n_; ++k) {
       const std::uint32_t i = id[k];
+      if (!nu.empty()) {
+        h.viscosity[i] = nu[k] * vr[k].w;
+        h.shear_rate[i] = rate[k];
+      }
       h.position[i] = pos[k];
       h.velocity_density[i] = vr[k];
       h.code[i] = code_of(pos[k]);
@@ -344,6 +373,9 @@ class Engine final : public EngineBase {
     p.tensile_coef_pos = real(0.01);
     p.tensile_coef_neg = real(0.2);
     p.rule = boundary_->pair_rule();
+    p.law = s_.law;
+    p.fda = s_.shear_rate == ShearRateKind::fda;
+    p.constitutive = s_.viscous_form == ViscousForm::constitutive;
     return p;
   }
 
@@ -361,8 +393,12 @@ class Engine final : public EngineBase {
       passes::SpsPassLauncher<Exec, Kernel>::run(e, k, real(0.12 * 0.12 * delta * delta),
                                                  real(2.0 / 3.0 * 0.0066 * delta * delta));
     }
+    if constexpr (V == ViscosityKind::non_newtonian) {
+      if (e.s_.shear_rate == ShearRateKind::sph)
+        passes::StrainRateLauncher<Exec, Kernel>::run(e, k);
+    }
     ForcePass<Kernel, V, D> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.sps_.data(),
-                              e.ace_drho_.data(), e.visc_dt_.data()};
+                              e.nu_.data(), e.ace_drho_.data(), e.visc_dt_.data(), e.nu_.data()};
     Exec::for_each_dynamic(e.n_, f);
   }
 
@@ -383,6 +419,7 @@ class Engine final : public EngineBase {
       case ViscosityKind::artificial: return pick_ddt<Kernel, ViscosityKind::artificial>();
       case ViscosityKind::laminar: return pick_ddt<Kernel, ViscosityKind::laminar>();
       case ViscosityKind::laminar_sps: return pick_ddt<Kernel, ViscosityKind::laminar_sps>();
+      case ViscosityKind::non_newtonian: return pick_ddt<Kernel, ViscosityKind::non_newtonian>();
     }
     return nullptr;
   }
@@ -419,6 +456,19 @@ class Engine final : public EngineBase {
     double dt = std::min(dt_f, dt_cv);
     if (s_.viscosity != ViscosityKind::artificial && s_.nu > 0)
       dt = std::min(dt, s_.h * s_.h / (s_.viscous_dt_relaxation * s_.nu));
+    if (s_.non_newtonian) {
+      // dt_nu = h^2 / (lambda nu_max) with the largest apparent viscosity of this pass
+      // (per particle, or per pair with FDA): the cost of a stiff plug (PHYSICS.md 11, 7).
+      const double nu_max = Exec::reduce_max(nu_.data(), n_, reduce_scratch_);
+      r.nu_max = std::max(r.nu_max, nu_max);
+      if (nu_max > 0) {
+        const double dt_nu = s_.h * s_.h / (s_.viscous_dt_relaxation * nu_max);
+        if (dt_nu < dt) {
+          dt = dt_nu;
+          r.dt_viscous = true;
+        }
+      }
+    }
     dt *= s_.cfl;
     if (dt < s_.dt_min) {
       dt = s_.dt_min;
@@ -458,14 +508,24 @@ class Engine final : public EngineBase {
   ForceFn force_ = nullptr;
   std::unique_ptr<BoundaryModule> boundary_;
   Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_;
-  Buffer<Exec, real> visc_dt_, acc2_, vel2_, rho_dev_;
+  Buffer<Exec, real> visc_dt_, acc2_, vel2_, rho_dev_, nu_, rate_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_;
   Buffer<Exec, std::int32_t> flags_;
-  Buffer<Exec, SpsTensor> sps_;
+  Buffer<Exec, SymTensor> sps_;
   typename Exec::ReduceScratch reduce_scratch_;
 };
 
 namespace passes {
+template <class Exec, class Kernel>
+struct StrainRateLauncher {
+  static void run(Engine<Exec>& e, const Kernel& k) {
+    const bool cons = e.s_.viscous_form == ViscousForm::constitutive;
+    StrainRatePass<Kernel> p{e.grid(), k, real(e.s_.mass_fluid), real(e.s_.mass_bound), e.s_.law,
+                             e.boundary_->pair_rule().wall_velocity_mirror, cons, e.pos_.data(),
+                             e.vel_rho_.data(), e.nu_.data(), e.rate_.data(), e.sps_.data()};
+    Exec::for_each_dynamic(e.n_, p);
+  }
+};
 template <class Exec, class Kernel>
 struct SpsPassLauncher {
   static void run(Engine<Exec>& e, const Kernel& k, real smag, real blin) {

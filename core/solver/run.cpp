@@ -27,6 +27,13 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s) {
                   4 * 2 /*keys, order*/ + 16 + 4 /*permutation scratch*/ + 4 /*flags*/;
   b += s.integrator == IntegratorKind::verlet ? 16 : 32;
   if (s.viscosity == ViscosityKind::laminar_sps) b += 24;
+  if (s.non_newtonian) {
+    b += 4;  // apparent viscosity (per particle, or the per-pair maximum with FDA)
+    if (s.shear_rate == ShearRateKind::sph) {
+      b += 4;  // shear rate, for output
+      if (s.viscous_form == ViscousForm::constitutive) b += 24;  // stress tensor
+    }
+  }
   return b;
 }
 
@@ -70,6 +77,7 @@ SceneReport check_scene(const Scene& scene) {
   r.h = s.h;
   r.c0 = s.c0;
   r.dt_estimate = s.cfl * s.h / s.c0;
+  if (s.non_newtonian) r.dt_estimate = std::min(r.dt_estimate, s.dt_viscous_rest);
   r.effects = s.active_effects();
   r.bytes_per_particle = estimate_bytes_per_particle(s);
   return r;
@@ -115,6 +123,17 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
     for (const auto& e : setup.active_effects()) eff += (eff.empty() ? "" : ", ") + e;
     fmt::print(stderr, "  dp = {} m, h = {:.5g} m, c0 = {:.4g} m/s, effects: {}\n", setup.dp, setup.h, setup.c0, eff);
     fmt::print(stderr, "  memory: {} bytes per particle on the {}\n", engine->bytes_per_particle(), res.backend);
+    if (setup.non_newtonian) {
+      const double dt_sound = setup.cfl * setup.h / setup.c0;
+      fmt::print(stderr,
+                 "  rheology: eta at rest {:.4g} Pa s -> viscous step limit {:.3g} s there, {:.3g} x the acoustic "
+                 "step {:.3g} s{}\n",
+                 setup.eta_rest, setup.dt_viscous_rest, setup.dt_viscous_rest / dt_sound, dt_sound,
+                 setup.dt_viscous_rest < dt_sound
+                     ? fmt::format(" (a fluid at rest costs up to {:.3g} x the steps; cap it with eta_max or a "
+                                   "regularised law)", dt_sound / setup.dt_viscous_rest)
+                     : std::string());
+    }
   }
 
   const auto t0 = clock::now();
@@ -134,7 +153,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   } else if (ckpt_dt > 0) {
     next_ckpt = ckpt_dt;
   }
-  long clamped = 0, clamped_in_a_row = 0;
+  long clamped = 0, clamped_in_a_row = 0, viscous_steps = 0;
+  double nu_max = 0;
   double last_snap = opt.resume && !snapshot_times.empty() ? snapshot_times.back() : -1;
   double last_observe = opt.resume ? resume_time : -1;
   HostSnapshot last_good;
@@ -170,6 +190,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
     while (engine->time() < setup.t_end - eps) {
       if (setup.max_steps && engine->steps() >= *setup.max_steps) break;
       const StepReport r = engine->step();
+      if (r.dt_viscous) ++viscous_steps;
+      nu_max = std::max(nu_max, r.nu_max);
       if (r.dt_clamped) {
         ++clamped;
         if (++clamped_in_a_row >= setup.dt_collapse_steps)
@@ -220,6 +242,20 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   j["wall_seconds"] = res.wall_seconds;
   j["particle_steps_per_second"] = res.particle_steps_per_second;
   j["dt_clamped_steps"] = clamped;
+  if (setup.non_newtonian) {
+    // What the viscosity cost: the steps whose dt the viscous limit set, and the largest
+    // apparent viscosity seen (Pa s, with rho0).
+    j["rheology"] = {{"dt_viscous_steps", viscous_steps},
+                     {"dt_viscous_fraction", res.steps ? double(viscous_steps) / double(res.steps) : 0.0},
+                     {"eta_max_seen_pa_s", nu_max * setup.rho0},
+                     {"eta_rest_pa_s", setup.eta_rest},
+                     {"dt_viscous_at_rest_s", setup.dt_viscous_rest}};
+    if (!opt.quiet)
+      fmt::print(stderr, "  rheology: the viscous limit set dt in {} of {} steps ({:.1f} %); largest apparent "
+                         "viscosity {:.4g} Pa s\n",
+                 viscous_steps, res.steps, res.steps ? 100.0 * double(viscous_steps) / double(res.steps) : 0.0,
+                 nu_max * setup.rho0);
+  }
   if (opt.resume) j["resumed_from_time_s"] = resume_time;
   j["active_effects"] = setup.active_effects();
   j["bytes_per_particle"] = engine->bytes_per_particle();

@@ -5,12 +5,20 @@
 #include <limits>
 #include <stdexcept>
 
+#include "rheology/registry.h"
+
 namespace breach {
 
 std::vector<std::string> SolverSetup::active_effects() const {
   std::vector<std::string> e;
   e.push_back(std::string("kernel:") + to_string(kernel));
-  e.push_back(std::string("viscosity:") + to_string(viscosity));
+  if (non_newtonian) {
+    e.push_back(std::string("rheology:") + rheology::law_info(law.id).name + (law.clamped ? "+eta_max" : ""));
+    e.push_back(std::string("shear_rate:") + to_string(shear_rate));
+    e.push_back(std::string("viscous_form:") + to_string(viscous_form));
+  } else {
+    e.push_back(std::string("viscosity:") + to_string(viscosity));
+  }
   if (density_diffusion != DensityDiffusionKind::none)
     e.push_back(std::string("density_diffusion:") + to_string(density_diffusion));
   e.push_back(std::string("integrator:") + to_string(integrator));
@@ -65,17 +73,45 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.mass_fluid = s.rho0 * vol;
   s.mass_bound = s.rho0 * vol;
   s.nu = mat.viscosity / mat.density;
+  s.viscous_dt_relaxation = ph.viscous_dt_relaxation;
+  if (mat.non_newtonian()) {
+    if (ph.viscosity != ViscosityKind::laminar)
+      throw SceneError(scene.file, 0, "physics.viscosity",
+                       std::string("material '") + mat.name + "' has rheology '" + mat.rheology +
+                           "': its law replaces the laminar viscosity, so physics.viscosity must be 'laminar' (got '" +
+                           to_string(ph.viscosity) + "'; " +
+                           (ph.viscosity == ViscosityKind::artificial
+                                ? "artificial viscosity would ignore the law"
+                                : "an SPS turbulence closure on top of a viscoplastic law is not implemented") +
+                           ")");
+    s.non_newtonian = true;
+    s.law = rheology::make_any_law(rheology::RheologySpec{mat.rheology, mat.rheology_params, mat.eta_max});
+    s.shear_rate = ph.shear_rate;
+    s.viscous_form = ph.viscous_form;
+    s.eta_rest = s.law.apparent_viscosity(0);
+    s.nu = 0;  // the laminar term is off; the law gives the viscosity
+  }
   s.alpha = ph.artificial_alpha;
   s.alpha_bound = ph.artificial_alpha * ph.viscosity_bound_factor;
   s.ddt_delta = ph.density_diffusion_delta;
   s.kernel = ph.kernel;
-  s.viscosity = ph.viscosity;
+  s.viscosity = s.non_newtonian ? ViscosityKind::non_newtonian : ph.viscosity;
   s.density_diffusion = ph.density_diffusion;
   s.integrator = ph.integrator;
   s.initial_density = ph.initial_density;
   s.verlet_steps = ph.verlet_steps;
   s.cfl = ph.cfl;
-  s.dt_min = scene.run.coef_dt_min * s.h / s.c0;
+  // dt_min = coef_dt_min times the smallest step the scene expects: the acoustic h / c0 or,
+  // for a viscous material, the viscous h^2 / (lambda nu) at its largest viscosity (a
+  // non-Newtonian law's at rest). A floor above the viscous limit would force an unstable step.
+  double dt_expected = s.h / s.c0;
+  if (s.non_newtonian) {
+    s.dt_viscous_rest = s.cfl * s.h * s.h / (s.viscous_dt_relaxation * s.eta_rest / s.rho0);
+    dt_expected = std::min(dt_expected, s.dt_viscous_rest / s.cfl);
+  } else if (s.viscosity != ViscosityKind::artificial && s.nu > 0) {
+    dt_expected = std::min(dt_expected, s.h * s.h / (s.viscous_dt_relaxation * s.nu));
+  }
+  s.dt_min = scene.run.coef_dt_min * dt_expected;
   s.dt_fixed = scene.run.dt_fixed;
   s.t_end = scene.run.t_end;
   s.max_steps = scene.run.max_steps;

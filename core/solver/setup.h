@@ -9,6 +9,7 @@
 #include "core/motion/imposed_motion.h"
 #include "core/scene/geometry.h"
 #include "core/scene/scene.h"
+#include "rheology/any_law.h"
 
 namespace breach {
 
@@ -23,6 +24,14 @@ struct SolverSetup {
   double alpha = 0, alpha_bound = 0;
   double ddt_delta = 0;
   double viscous_dt_relaxation = 0.2;  // lambda in dt_nu = h^2 / (lambda nu)
+  // Non-Newtonian material: the law, the shear-rate estimator and the stress form. A
+  // Newtonian material leaves non_newtonian false and allocates no rheology field.
+  bool non_newtonian = false;
+  rheology::AnyLaw law;
+  ShearRateKind shear_rate = ShearRateKind::sph;
+  ViscousForm viscous_form = ViscousForm::morris;
+  double eta_rest = 0;       // apparent viscosity at rate 0 (the floor), Pa s: the stiffest case
+  double dt_viscous_rest = 0;  // CFL h^2 / (lambda eta_rest / rho0), s: the step it would force
   Vec3d gravity{0, 0, -9.81};
   KernelKind kernel = KernelKind::wendland;
   ViscosityKind viscosity = ViscosityKind::artificial;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/scene/geometry.h"
 #include "core/scene/scene_reader.h"
@@ -22,8 +24,13 @@ struct Diff {
   double pos = 0, vel = 0, rho = 0, vmax = 0;
 };
 
+Diff run_both_scene(const Scene& scene, int steps);
+
 Diff run_both(const std::vector<std::string>& sets, int steps) {
-  const Scene scene = read_scene(testing::case_path("gate3d_water.toml"), sets);
+  return run_both_scene(read_scene(testing::case_path("gate3d_water.toml"), sets), steps);
+}
+
+Diff run_both_scene(const Scene& scene, int steps) {
   const ParticleSet ps = build_particles(scene);
   const SolverSetup setup = make_setup(scene, ps);
   auto cpu = make_engine("cpu", setup, ps);
@@ -75,6 +82,54 @@ INSTANTIATE_TEST_SUITE_P(
         std::vector<std::string>{"physics.viscosity=laminar+sps", "physics.density_diffusion=none"},
         std::vector<std::string>{"domain.periodic=[\"y\"]", "domain.min=[-0.05,0.0,-0.05]", "wall.0.open_faces=[\"+z\",\"-y\",\"+y\"]",
                                  "domain.max=[1.55,0.3,0.5]"}));
+
+// Non-Newtonian: every law, both shear-rate estimators and both stress forms, on the 3D
+// Carbopol gate scene with its [[material]] block replaced by the law's.
+struct LawCase {
+  const char* material;  // the TOML lines of the material after name/density
+  std::vector<std::string> sets;
+};
+
+std::string with_material(const std::string& text, const std::string& material) {
+  const auto b = text.find("[[material]]");
+  const auto e = text.find("\n[[", b + 1);
+  return text.substr(0, b) + "[[material]]\nname = \"carbopol\"\ndensity = 1000.0\n" + material + "\n" +
+         text.substr(e);
+}
+
+class CpuGpuRheology : public ::testing::TestWithParam<LawCase> {
+ protected:
+  void SetUp() override {
+    if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
+  }
+};
+
+TEST_P(CpuGpuRheology, FieldsAgreeAfter200Steps) {
+  const std::string path = testing::case_path("gate3d_carbopol.toml");
+  std::ifstream f(path);
+  std::stringstream text;
+  text << f.rdbuf();
+  std::vector<std::string> sets = {"run.dp=0.02", "run.dt_fixed=1e-4", "output.snapshot_interval=0"};
+  for (const auto& s : GetParam().sets) sets.push_back(s);
+  run_both_scene(read_scene_string(with_material(text.str(), GetParam().material), path, sets), 200);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Laws, CpuGpuRheology,
+    ::testing::Values(
+        LawCase{"rheology = \"herschel-bulkley\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\neta_max = 1000.0", {}},
+        LawCase{"rheology = \"herschel-bulkley\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\neta_max = 1000.0",
+                {"physics.shear_rate=fda"}},
+        LawCase{"rheology = \"herschel-bulkley\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\neta_max = 1000.0",
+                {"physics.viscous_form=constitutive"}},
+        LawCase{"rheology = \"herschel-bulkley\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\neta_max = 1000.0",
+                {"physics.shear_rate=fda", "physics.viscous_form=constitutive", "physics.kernel=cubic"}},
+        LawCase{"rheology = \"herschel-bulkley-papanastasiou\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\nm = 10.0", {}},
+        LawCase{"rheology = \"bi-viscosity\"\ntau_c = 57.12\nK = 15.35\nn = 0.42\nB = 0.005",
+                {"physics.integrator=verlet"}},
+        LawCase{"rheology = \"bingham\"\ntau_y = 20.0\nmu_p = 5.0\neta_max = 500.0", {}},
+        LawCase{"rheology = \"power-law\"\nK = 2.0\nn = 0.6\neta_max = 200.0", {"physics.shear_rate=fda"}},
+        LawCase{"rheology = \"newtonian\"\nviscosity = 15.4", {}}));
 
 // The 3D gate dam break over the whole run: the front position of the two backends agrees
 // within 1 % at every probe time once the front has left the gate.

@@ -464,8 +464,12 @@ const BadCase kBadCases[] = {
      "not used by a kind = 'front' probe; allowed keys here: kind, name, start, end, spacing, "
      "threshold"},
     {"periodic_y_2d.toml", {}, nullptr, 6, "domain.periodic", "periodic 'y' is not allowed in 2D"},
-    {"rheology_unavailable.toml", {}, nullptr, 17, "material[0].rheology",
-     "rheology 'herschel-bulkley' is not available yet; available: newtonian"},
+    {"rheology_missing_parameter.toml", {}, nullptr, 15, "material[0].n",
+     "missing required key 'n' in material[0]"},
+    {"rheology_other_laws_key.toml", {}, nullptr, 20, "material[0].m",
+     "not used with rheology = 'bingham' (its parameters: tau_y [Pa], mu_p [Pa s])"},
+    {"rheology_unknown_law.toml", {}, nullptr, 17, "material[0].rheology",
+     "unknown rheology \"herschel-bulkly\"; expected one of: newtonian, power-law"},
     {"open_faces_on_mesh.toml", {}, nullptr, 18, "wall[0].open_faces",
      "not used with shape = 'mesh'; allowed keys here: shape, layers, side, body, file, offset, "
      "scale"},

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "tests/support/run_helpers.h"
 
@@ -44,6 +45,65 @@ TEST(Poiseuille, NewtonianWithDbcWallsReported) {
   // Measured 7.3 % (README.md); the bound catches a regression, it is not the target.
   EXPECT_LT(l2, 0.10);
   EXPECT_GT(umax_sim, umax_exact);  // DBC slips: the flow is faster than the no-slip solution
+}
+
+}  // namespace
+}  // namespace breach
+
+namespace breach {
+namespace {
+
+// PHYSICS.md 12.1: the Herschel-Bulkley plane Poiseuille profile, walls at |z| = b.
+double hb_poiseuille(double z, double tau_y, double K, double n, double G, double b) {
+  const double y0 = tau_y / G, c = n / (n + 1) * std::pow(G / K, 1 / n), e = (n + 1) / n;
+  const double y = std::abs(z);
+  return y <= y0 ? c * std::pow(b - y0, e) : c * (std::pow(b - y0, e) - std::pow(y - y0, e));
+}
+
+// The paper's Carbopol in a body-force driven channel (cases/poiseuille2d_carbopol.toml),
+// here at dp = 5 mm (b/10) for 2 s, so that CI affords it; finer runs are recorded in
+// validation/results (README.md). Reports the L2 error of the profile against the exact
+// Herschel-Bulkley solution and the plug half-width (the largest |z| of a particle layer
+// moving at >= 97 % of the centreline speed) against tau_y / G.
+TEST(Poiseuille, CarbopolHerschelBulkleyReported) {
+  const Scene scene = read_scene(testing::case_path("poiseuille2d_carbopol.toml"),
+                                 {"output.snapshot_interval=0", "run.dp=0.005", "run.t_end=2.0"});
+  RunOptions opt;
+  opt.out_dir = testing::temp_dir("run");
+  opt.backend = "cpu";
+  opt.quiet = true;
+  const double tau_y = 57.12, K = 15.35, n = 0.42, b = 0.05;
+  double l2 = 0, uc = 0, ue = 0, plug = 0, G = 0;
+  const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup& s) {
+    if (e.time() < s.t_end - 1e-9) return;
+    const HostSnapshot snap = e.snapshot();
+    G = s.rho0 * s.gravity[0];
+    ue = hb_poiseuille(0, tau_y, K, n, G, b);
+    std::map<long, std::pair<double, int>> layers;  // z / (dp/2) -> (sum u, count)
+    double sum2 = 0;
+    std::size_t cnt = 0;
+    for (std::size_t i = 0; i < snap.size(); ++i) {
+      if (snap.code[i] != kFluid) continue;
+      const double z = snap.position[i].z, u = snap.velocity_density[i].x;
+      sum2 += std::pow(u - hb_poiseuille(z, tau_y, K, n, G, b), 2);
+      ++cnt;
+      auto& l = layers[std::lround(z / (0.5 * s.dp))];
+      l.first += u;
+      l.second += 1;
+    }
+    l2 = std::sqrt(sum2 / double(cnt)) / ue;
+    for (const auto& [k, l] : layers) uc = std::max(uc, l.first / l.second);
+    for (const auto& [k, l] : layers)
+      if (l.first / l.second >= 0.97 * uc) plug = std::max(plug, std::abs(k * 0.5 * s.dp));
+  }));
+  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_EQ(r.particles_out, 0);
+  std::printf("Poiseuille (Carbopol HB, DBC, SPH rate, Morris, dp = b/10, t = 2 s): L2 error %.4f of the exact "
+              "centreline speed; centreline %.4f m/s vs exact %.4f; plug half-width %.4f m vs tau_y/G = %.4f m\n",
+              l2, uc, ue, plug, tau_y / G);
+  // Measured 0.286 (README.md): far from issue 3's 3 %; the bound catches a regression.
+  EXPECT_LT(l2, 0.35);
+  EXPECT_GT(uc, 0.5 * ue);
 }
 
 }  // namespace

@@ -1,0 +1,49 @@
+// `breach check` reports the memory per particle without building the engine: its estimate
+// (check_scene) must equal what the engine allocates, for every effect set that changes the
+// fields; and a Newtonian scene must carry no rheology field (issue 3).
+#include <gtest/gtest.h>
+
+#include "core/scene/geometry.h"
+#include "core/scene/scene_reader.h"
+#include "core/solver/engine_base.h"
+#include "core/solver/run.h"
+#include "tests/support/run_helpers.h"
+
+namespace breach {
+namespace {
+
+std::size_t engine_bytes(const Scene& scene) {
+  const ParticleSet ps = build_particles(scene);
+  return make_engine("cpu", make_setup(scene, ps), ps)->bytes_per_particle();
+}
+
+TEST(MemoryReport, CheckEstimateEqualsEngineAllocation) {
+  const std::vector<std::pair<const char*, std::vector<std::string>>> cases = {
+      {"gate3d_water.toml", {}},
+      {"gate3d_water.toml", {"physics.integrator=verlet"}},
+      {"gate3d_water.toml", {"physics.viscosity=laminar+sps"}},
+      {"gate3d_carbopol.toml", {}},
+      {"gate3d_carbopol.toml", {"physics.shear_rate=fda"}},
+      {"gate3d_carbopol.toml", {"physics.viscous_form=constitutive"}},
+  };
+  for (const auto& [file, sets] : cases) {
+    std::vector<std::string> s = sets;
+    s.push_back("run.dp=0.03");
+    const Scene scene = read_scene(testing::case_path(file), s);
+    EXPECT_EQ(check_scene(scene).bytes_per_particle, engine_bytes(scene)) << file << " " << ::testing::PrintToString(sets);
+  }
+}
+
+TEST(MemoryReport, NewtonianSceneHasNoRheologyFields) {
+  // The same scene with the gel and with water: the gel adds exactly the viscosity and
+  // shear-rate fields (4 + 4 bytes per particle, SPH route, Morris form), water none.
+  const Scene water = read_scene(testing::case_path("gate3d_water.toml"), {"run.dp=0.03", "physics.viscosity=laminar"});
+  const Scene gel = read_scene(testing::case_path("gate3d_carbopol.toml"), {"run.dp=0.03"});
+  EXPECT_EQ(engine_bytes(gel), engine_bytes(water) + 8);
+  EXPECT_EQ(engine_bytes(read_scene(testing::case_path("gate3d_carbopol.toml"),
+                                    {"run.dp=0.03", "physics.viscous_form=constitutive"})),
+            engine_bytes(water) + 8 + 24);
+}
+
+}  // namespace
+}  // namespace breach
