@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""Steady plane Poiseuille profiles of Breach runs against PHYSICS.md 12.1.
+
+    python3 poiseuille_report.py --out DIR RUN_DIR[:LABEL] ...
+
+Each RUN_DIR is a `breach run` output of cases/poiseuille2d_{carbopol,powerlaw,newtonian}.toml
+(or a --set variant); its scene.toml gives the law, the body force and dp. For the last
+snapshot of each run it prints the L2 error of u(z) over the fluid particles against the
+exact Herschel-Bulkley / power-law / Newtonian profile (relative to the exact centreline
+speed), the centreline speed and, with a yield stress, the plug half-width (largest |z| of
+a particle layer at >= 97 % of the layer-mean centreline speed) against tau_y / G. It also
+prints the L2 error of the previous snapshot, so a reader sees whether the run was steady.
+Writes DIR/poiseuille_profiles.png and DIR/poiseuille_summary.csv. Needs numpy, h5py,
+matplotlib and tomllib (Python >= 3.11) or tomli.
+"""
+import argparse
+import glob
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from read_snapshot import load  # noqa: E402
+
+try:
+    import tomllib
+except ImportError:  # Python < 3.11
+    import tomli as tomllib
+
+
+def exact_profile(z, law, G, b):
+    tau_y = law.get("tau_y", 0.0)
+    if law["rheology"] == "newtonian":
+        K, n = law["viscosity"], 1.0
+    else:
+        K, n = law["K"], law["n"]
+    y0 = tau_y / G
+    c = n / (n + 1) * (G / K) ** (1 / n)
+    e = (n + 1) / n
+    y = np.abs(z)
+    return np.where(y <= y0, c * (b - y0) ** e, c * ((b - y0) ** e - np.maximum(y - y0, 0) ** e)), y0
+
+
+def analyse(run):
+    scene = tomllib.load(open(os.path.join(run, "scene.toml"), "rb"))
+    law = scene["material"][0]
+    G = law["density"] * scene["physics"]["gravity"][0]
+    b = scene["fluid"][0]["max"][2]
+    dp = scene["run"]["dp"]
+    snaps = sorted(glob.glob(os.path.join(run, "snapshots", "snap_*.h5")))
+    rows = []
+    for path in snaps[-2:]:
+        s = load(path)
+        f = s["code"] == 0
+        z = s["position"][f, 2].astype(float)
+        u = s["velocity"][f, 0].astype(float)
+        ue, y0 = exact_profile(z, law, G, b)
+        uc_exact = float(exact_profile(np.array([0.0]), law, G, b)[0][0])
+        l2 = float(np.sqrt(np.mean((u - ue) ** 2)) / uc_exact)
+        layers = {}
+        for zi, ui in zip(np.round(z / (0.5 * dp)).astype(int), u):
+            layers.setdefault(zi, []).append(ui)
+        means = {k: np.mean(v) for k, v in layers.items()}
+        uc = max(means.values())
+        plug = max(abs(k) * 0.5 * dp for k, m in means.items() if m >= 0.97 * uc)
+        rows.append(dict(time=float(s["time"]), l2=l2, uc=uc, uc_exact=uc_exact, plug=plug, y0=y0, z=z, u=u))
+    return scene, law, G, b, dp, rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("runs", nargs="+")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, len(a.runs), figsize=(4 * len(a.runs), 4), squeeze=False)
+    lines = ["run,law,shear_rate,viscous_form,dp_m,time_s,l2_of_centreline,l2_previous_snapshot,"
+             "centreline_m_per_s,exact_centreline_m_per_s,plug_half_width_m,tau_y_over_G_m"]
+    for ax, spec in zip(axes[0], a.runs):
+        run, _, label = spec.partition(":")
+        scene, law, G, b, dp, rows = analyse(run)
+        last, prev = rows[-1], rows[0]
+        ph = scene["physics"]
+        sr, vf = ph.get("shear_rate", "sph"), ph.get("viscous_form", "morris")
+        label = label or os.path.basename(run.rstrip("/"))
+        print(f"{label}: {law['rheology']} {sr}/{vf} dp={dp} t={last['time']:.2f} s: L2 {last['l2']:.4f} "
+              f"(previous snapshot {prev['l2']:.4f} at t={prev['time']:.2f} s), centreline {last['uc']:.5f} vs "
+              f"{last['uc_exact']:.5f} m/s" + (f", plug half-width {last['plug']:.4f} m vs tau_y/G {last['y0']:.4f} m"
+                                                 if last["y0"] > 0 else ""))
+        lines.append(f"{label},{law['rheology']},{sr},{vf},{dp},{last['time']:.4f},{last['l2']:.5f},{prev['l2']:.5f},"
+                     f"{last['uc']:.6f},{last['uc_exact']:.6f},{last['plug']:.5f},{last['y0']:.5f}")
+        zz = np.linspace(-b, b, 401)
+        ax.plot(last["u"], last["z"], ".", ms=2, label=f"Breach t={last['time']:.1f} s")
+        ax.plot(exact_profile(zz, law, G, b)[0], zz, "k-", lw=1, label="exact (PHYSICS.md 12.1)")
+        ax.set_title(f"{label}\nL2 {100 * last['l2']:.1f} %", fontsize=9)
+        ax.set_xlabel("u (m/s)")
+        ax.set_ylabel("z (m)")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "poiseuille_profiles.png"), dpi=120)
+    open(os.path.join(a.out, "poiseuille_summary.csv"), "w").write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
