@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -43,6 +46,62 @@ using Index3 = std::array<long, 3>;
   throw SceneError(scene.file, 0, key, what);
 }
 
+// Edge-by-edge check of a polygon soup, naming faces (0-based, in file order after the repair
+// dropped degenerate or duplicate faces) so that a user can find them in the file.
+struct EdgeReport {
+  std::string bad_orientation;  // faces with an edge used by > 2 faces or twice in one direction
+  std::string border;           // faces with an edge used once (next to a hole)
+  std::size_t n_border = 0;
+};
+
+EdgeReport check_edges(const std::vector<Point>& points, const std::vector<std::vector<std::size_t>>& polygons) {
+  struct Use { std::size_t face; bool forward; };
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<Use>> edges;
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    const auto& poly = polygons[f];
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const std::size_t a = poly[i], b = poly[(i + 1) % poly.size()];
+      edges[{std::min(a, b), std::max(a, b)}].push_back({f, a < b});
+    }
+  }
+  std::map<std::size_t, std::size_t> bad, open;  // face -> number of such edges
+  EdgeReport r;
+  for (const auto& [e, uses] : edges) {
+    if (uses.size() == 1) {
+      ++r.n_border;
+      ++open[uses[0].face];
+    } else if (uses.size() > 2 || uses[0].forward == uses[1].forward) {
+      for (const Use& u : uses) ++bad[u.face];
+    }
+  }
+  const auto describe = [&](const std::map<std::size_t, std::size_t>& faces) {
+    std::vector<std::pair<std::size_t, std::size_t>> v(faces.begin(), faces.end());
+    // A face flipped by mistake has all its edges in conflict: most conflicting edges first.
+    std::stable_sort(v.begin(), v.end(), [&](const auto& x, const auto& y) {
+      return double(x.second) / polygons[x.first].size() > double(y.second) / polygons[y.first].size();
+    });
+    std::string s;
+    const std::size_t shown = std::min<std::size_t>(v.size(), 6);
+    for (std::size_t k = 0; k < shown; ++k) {
+      const auto& poly = polygons[v[k].first];
+      s += (k ? "; " : "") + std::string("face ") + std::to_string(v[k].first) + " (" + std::to_string(v[k].second) +
+           " of " + std::to_string(poly.size()) + " edges, vertices";
+      for (std::size_t i : poly) {
+        const Point& p = points[i];
+        std::ostringstream o;
+        o << " (" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+        s += o.str();
+      }
+      s += ")";
+    }
+    if (v.size() > shown) s += "; and " + std::to_string(v.size() - shown) + " more";
+    return s;
+  };
+  r.bad_orientation = bad.empty() ? "" : describe(bad);
+  r.border = open.empty() ? "" : describe(open);
+  return r;
+}
+
 Mesh load_mesh(const Scene& scene, const Shape& shape, const std::string& key) {
   const std::string path = resolve_mesh_path(scene, shape.mesh_file);
   if (shape.mesh_file.empty()) fail(scene, key, "a mesh shape needs a mesh file");
@@ -63,11 +122,19 @@ Mesh load_mesh(const Scene& scene, const Shape& shape, const std::string& key) {
 
   PMP::repair_polygon_soup(points, polygons);
   if (polygons.empty()) fail(scene, key, "mesh '" + path + "' has no valid face");
-  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+  const EdgeReport edges = check_edges(points, polygons);
+  if (!edges.bad_orientation.empty() || !PMP::is_polygon_soup_a_polygon_mesh(polygons))
     fail(scene, key,
          "mesh '" + path +
              "' is not a consistently oriented 2-manifold (an edge is shared by more than two "
-             "faces or by two faces with the same orientation)");
+             "faces or by two faces with the same orientation)" +
+             (edges.bad_orientation.empty() ? std::string("; every edge is fine, so a vertex is non-manifold")
+                                            : "; faces with such edges (most suspect first): " +
+                                                  edges.bad_orientation));
+  if (!edges.border.empty())
+    fail(scene, key,
+         "mesh '" + path + "' is not closed: " + std::to_string(edges.n_border) +
+             " border edges; faces along the holes: " + edges.border);
 
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
@@ -131,6 +198,26 @@ std::string resolve_mesh_path(const Scene& scene, const std::string& file) {
   std::filesystem::path p(file);
   if (p.is_relative() && !scene.directory.empty()) p = std::filesystem::path(scene.directory) / p;
   return p.lexically_normal().string();
+}
+
+TriangleMesh load_triangle_mesh(const Scene& scene, const Shape& shape, const std::string& key) {
+  Mesh mesh = load_mesh(scene, shape, key);
+  PMP::orient_to_bound_a_volume(mesh);  // every closed component outward (nested ones inward)
+  TriangleMesh out;
+  std::vector<std::size_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), 0);
+  for (auto v : mesh.vertices()) {
+    index[v.idx()] = out.points.size();
+    const Point& p = mesh.point(v);
+    out.points.push_back({p.x(), p.y(), p.z()});
+  }
+  for (auto f : mesh.faces()) {
+    std::array<std::size_t, 3> t{};
+    int n = 0;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      if (n < 3) t[n++] = index[v.idx()];
+    out.triangles.push_back(t);
+  }
+  return out;
 }
 
 std::vector<Vec3d> mesh_lattice_nodes(const Scene& scene, const Shape& shape, MeshRegion region,
