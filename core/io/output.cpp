@@ -262,6 +262,87 @@ void SnapshotWriter::write_xdmf() const {
 }
 
 // ---------------------------------------------------------------------------
+// Point fields (set-up data)
+// ---------------------------------------------------------------------------
+
+void write_point_fields(const std::string& stem, const std::vector<PointField>& fields,
+                        const std::vector<std::pair<std::string, std::string>>& grids) {
+  const std::string file = stem + ".h5";
+  const fs::path h5 = file;
+  std::size_t n = 0;
+  bool first = true;
+  for (const PointField& f : fields) {
+    if (f.components != 1 && f.components != 3)
+      throw std::runtime_error(fmt::format("point field '{}' for '{}': components must be 1 or 3", f.name, file));
+    const std::size_t len = f.ints.empty() ? f.values.size() : f.ints.size();
+    if (len % f.components != 0 || (!first && len / f.components != n))
+      throw std::runtime_error(fmt::format("point field '{}' for '{}' has {} values, expected {} x {}", f.name,
+                                           file, len, n, f.components));
+    n = len / f.components;
+    first = false;
+  }
+  std::vector<std::uint32_t> index(n);
+  for (std::size_t i = 0; i < n; ++i) index[i] = static_cast<std::uint32_t>(i);
+
+  fs::path tmp = h5;
+  tmp += ".tmp";
+  try {
+    Handle f(H5Fcreate(tmp.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, file,
+             "H5Fcreate (temporary file)");
+    for (const PointField& p : fields) {
+      const char* units = p.units.empty() ? nullptr : p.units.c_str();
+      if (p.ints.empty())
+        write_dataset(f.get(), p.name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, p.values.data(), n, p.components,
+                      units, file);
+      else
+        write_dataset(f.get(), p.name.c_str(), H5T_STD_I32LE, H5T_NATIVE_INT32, p.ints.data(), n, p.components, units,
+                      file);
+    }
+    write_dataset(f.get(), "index", H5T_STD_U32LE, H5T_NATIVE_UINT32, index.data(), n, 1, nullptr, file);
+    f.close_checked(file, "H5Fclose");
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw;
+  }
+  std::error_code ec;
+  fs::rename(tmp, h5, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot rename '{}' to '{}': {}", tmp.string(), file, ec.message()));
+
+  const std::string base = h5.filename().string();
+  const auto item = [&](const PointField& p) {
+    return fmt::format("<DataItem Dimensions=\"{}\" NumberType=\"{}\" Precision=\"{}\" Format=\"HDF\">{}:/{}</DataItem>",
+                       p.components == 3 ? fmt::format("{} 3", n) : fmt::format("{}", n),
+                       p.ints.empty() ? "Float" : "Int", p.ints.empty() ? 8 : 4, base, p.name);
+  };
+  std::string x;
+  x += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x += "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n";
+  x += "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n";
+  x += "  <Domain>\n";
+  for (const auto& [grid, geometry] : grids) {
+    const auto g = std::find_if(fields.begin(), fields.end(), [&](const PointField& p) { return p.name == geometry; });
+    if (g == fields.end() || g->components != 3 || !g->ints.empty())
+      throw std::runtime_error(fmt::format("grid '{}' for '{}': no float 3-component field '{}'", grid, file, geometry));
+    x += fmt::format("    <Grid Name=\"{}\" GridType=\"Uniform\">\n", grid);
+    x += fmt::format("      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\">\n", n);
+    x += fmt::format("        <DataItem Dimensions=\"{}\" NumberType=\"UInt\" Precision=\"4\" Format=\"HDF\">{}:/index</DataItem>\n",
+                     n, base);
+    x += "      </Topology>\n";
+    x += "      <Geometry GeometryType=\"XYZ\">\n";
+    x += "        " + item(*g) + "\n";
+    x += "      </Geometry>\n";
+    for (const PointField& p : fields)
+      x += fmt::format("      <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n        {}\n      </Attribute>\n",
+                       p.name, p.components == 3 ? "Vector" : "Scalar", item(p));
+    x += "    </Grid>\n";
+  }
+  x += "  </Domain>\n";
+  x += "</Xdmf>\n";
+  write_text_atomically(fs::path(stem + ".xdmf"), x);
+}
+
+// ---------------------------------------------------------------------------
 // SeriesWriter
 // ---------------------------------------------------------------------------
 

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/exec/hd.h"
@@ -47,6 +48,23 @@ class SnapshotWriter {
   std::string dir_;
   std::vector<Entry> entries_;
 };
+
+// Set-up point data for ParaView (wall normals and ghost nodes, `breach normals`): fields of
+// n points, each either float64 `values` or int32 `ints`, n rows of `components` (1 or 3).
+struct PointField {
+  std::string name;
+  std::string units;            // "" for none
+  std::size_t components = 1;   // 1 (scalar) or 3 (vector)
+  std::vector<double> values;   // n * components, row-major; or
+  std::vector<std::int32_t> ints;
+};
+
+// Writes STEM.h5 (one dataset per field, `units` attributes, and `index` = 0..n-1) and its
+// sidecar STEM.xdmf: one Polyvertex grid per entry {grid name, geometry field} of `grids`,
+// placed by that 3-component field and carrying every field as an attribute. Throws
+// std::runtime_error naming the file on any failure or on fields of unequal length.
+void write_point_fields(const std::string& stem, const std::vector<PointField>& fields,
+                        const std::vector<std::pair<std::string, std::string>>& grids);
 
 // A probe series: a CSV file with header `time_s,<quantity>` flushed after every row, so a
 // crash loses nothing already measured.
