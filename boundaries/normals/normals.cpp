@@ -417,7 +417,10 @@ WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& ps, Norm
     const double d0 = std::sqrt(CGAL::squared_distance(px, nearest.first));
     const double radius = d0 + 2 * tol;
     std::vector<Mesh::Face_index> ids;
-    s.tree->all_intersected_primitives(K::Sphere_3(px, radius * radius), std::back_inserter(ids));
+    // A box query (cheaper than a sphere); the exact distances below filter it.
+    const CGAL::Bbox_3 ball(x[0] - radius, x[1] - radius, x[2] - radius, x[0] + radius, x[1] + radius,
+                            x[2] + radius);
+    s.tree->all_intersected_primitives(ball, std::back_inserter(ids));
     ids.push_back(nearest.second);
     std::vector<Candidate> cand;
     double d = std::numeric_limits<double>::infinity();
@@ -455,6 +458,7 @@ WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& ps, Norm
       // Distinct closest points at distance d (within tol).
       struct Near {
         Vec3d c;
+        double d;
         bool projection;
         double alignment;
       };
@@ -464,15 +468,20 @@ WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& ps, Norm
         bool merged = false;
         for (Near& m : near)
           if (norm(m.c - k.c) <= tol) {
+            m.d = std::min(m.d, k.d);
             m.projection = m.projection || k.projection;
             m.alignment = std::max(m.alignment, k.alignment);
             merged = true;
             break;
           }
-        if (!merged) near.push_back({k.c, k.projection, k.alignment});
+        if (!merged) near.push_back({k.c, k.d, k.projection, k.alignment});
       }
+      // The one taken when no bisector applies: the nearest; among exact ties (1e-9 dp, the
+      // rounding of lattice coordinates) the smallest in (x, y, z) order.
       std::sort(near.begin(), near.end(), [](const Near& a, const Near& b) { return lex_less(a.c, b.c); });
       const Near* chosen = &near.front();
+      for (const Near& m : near)
+        if (m.d < chosen->d - 1e-9 * dp) chosen = &m;
       bool bisector = false;
       if (near.size() > 1) {
         Vec3d sum{0, 0, 0};

@@ -48,8 +48,9 @@
 //     where that ray meets the faces' planes, t = d / max_k(n.u_k), closest = x_b + t n,
 //     g = 2 t n: for a right-angled edge, the point mirror through the edge (Marrone,
 //     PHYSICS.md 7.3). When the directions cancel (the mid-plane row of a plate with an odd
-//     number of rows) or some closest point is an edge, the closest point that is smallest
-//     in (x, y, z) order is taken, as in rules 1-2 (deterministic, arbitrary).
+//     number of rows) or some closest point is an edge, the nearest of them is taken, as in
+//     rules 1-2; among exact ties (within 1e-9 dp) the one smallest in (x, y, z) order
+//     (deterministic, arbitrary).
 //  With contacts removed, the gate's lower edge follows rule 1 on its wetted face: the
 //  first-row particle at (x0 + dp/2, dp/2) by the upstream face x = x0 gets n = (-1,0,0)
 //  and its ghost at (x0 - dp/2, dp/2), in the fluid next to the bed; the bed particles under
@@ -70,7 +71,7 @@
 // nearest wetted face and the bed under it keeps rule 2.
 //
 // Cost: O(T log T) to build one AABB tree (T triangles) per code, then per particle one
-// closest-point query and one small sphere query, O(N log T), OpenMP-parallel.
+// closest-point query and one small box query, O(N log T), OpenMP-parallel.
 #pragma once
 
 #include <cstddef>

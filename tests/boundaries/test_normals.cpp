@@ -401,6 +401,76 @@ TEST(WallNormals, MeshWallMatchesTheBoxEquivalent) {
   }
 }
 
+// A UV sphere of radius r (nu x nv quads, outward), written as OFF.
+std::string write_sphere(const testing::TempDir& tmp, double r, int nu, int nv) {
+  std::string v, f;
+  int nvert = 0, nface = 0;
+  const auto vertex = [&](double x, double y, double z) {
+    v += std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + "\n";
+    return nvert++;
+  };
+  const int top = vertex(0, 0, r);
+  std::vector<std::vector<int>> ring(nv);
+  for (int j = 1; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double th = M_PI * j / nv, ph = 2 * M_PI * i / nu;
+      ring[j].push_back(vertex(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)));
+    }
+  const int bottom = vertex(0, 0, -r);
+  const auto tri = [&](int a, int b, int c) {
+    f += "3 " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + "\n";
+    ++nface;
+  };
+  for (int i = 0; i < nu; ++i) {
+    const int i1 = (i + 1) % nu;
+    tri(top, ring[1][i], ring[1][i1]);
+    for (int j = 1; j + 1 < nv; ++j) {
+      tri(ring[j][i], ring[j + 1][i], ring[j + 1][i1]);
+      tri(ring[j][i], ring[j + 1][i1], ring[j][i1]);
+    }
+    tri(bottom, ring[nv - 1][i1], ring[nv - 1][i]);
+  }
+  return tmp.write("sphere.off", "OFF\n" + std::to_string(nvert) + " " + std::to_string(nface) + " 0\n" + v + f);
+}
+
+// A curved mesh: a spherical tank (fluid inside) and a ball (fluid outside), 3D and 2D (the
+// section is a circle). Normals point to / away from the centre, ghosts land on the fluid
+// side, distances are |x| - r up to the facets' sagitta.
+TEST(WallNormals, CurvedMeshNormalsFollowTheSphere) {
+  testing::TempDir tmp;
+  const double r = 0.3, dp = 0.02;
+  const int nu = 64, nv = 32;
+  const std::string file = write_sphere(tmp, r, nu, nv);
+  const double sagitta = r * (1 - std::cos(M_PI / nv)) + 1e-9;  // facet-to-sphere gap bound
+  for (const int dim : {3, 2}) {
+    for (const std::string side : {"outside", "solid"}) {
+      Scene s = make_scene(dim, dp);
+      s.domain.min = {-0.5, -0.5, -0.5};
+      s.walls.push_back(wall(mesh(file, {0, 0, 0}), 2, side));
+      const ParticleSet ps = build_particles(s);
+      NormalsReport rep;
+      const WallNormals wn = compute_wall_normals(s, ps, rep);
+      expect_consistent(ps, wn);
+      EXPECT_EQ(rep.fluid_side, 0u);
+      ASSERT_GT(ps.n_wall, 100u);
+      const double in = side == "outside" ? 1.0 : -1.0;  // fluid toward (+) or away from (-) the centre
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        const Vec3d& x = ps.position[i];
+        const double rx = len(x);
+        if (rx < 1e-9) continue;
+        const double cosine = -in * (wn.normal[i][0] * x[0] + wn.normal[i][1] * x[1] + wn.normal[i][2] * x[2]) / rx;
+        EXPECT_GT(cosine, std::cos(2 * M_PI / nu)) << dim << " " << side << " particle " << i;
+        EXPECT_NEAR(wn.distance[i], std::abs(rx - r), sagitta + 1e-9) << dim << " " << side;
+        const double rg = len(plus(x, wn.ghost_offset[i]));
+        EXPECT_LT(in * (rg - r), sagitta) << "ghost on the wall side: " << dim << " " << side << " particle " << i;
+        if (dim == 2) {
+          EXPECT_EQ(wn.normal[i][1], 0.0);
+        }
+      }
+    }
+  }
+}
+
 TEST(WallNormals, NodeSemanticsFirstLayerOnTheSurface) {
   Scene s = make_scene(3, 0.1);
   s.walls.push_back(wall(box({0, 0, 0}, {1, 0.8, 0.6}), 2, "outside", {"+z"}));
