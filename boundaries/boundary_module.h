@@ -41,6 +41,18 @@ struct PrepareContext {
   double time;
 };
 
+// The device pass a module runs before every force pass, chosen at one dispatch point in the
+// engine like the kernel (the pass itself lives in the module's folder):
+//   none          DBC: boundary particles evolve by continuity only
+//   ghost_nodes   mDBC: density (and velocity) from the fluid at each particle's ghost node
+//                 (boundaries/mdbc/mdbc_pass.h); needs the ghost offsets of boundaries/normals
+enum class BoundaryPrepareKind { none, ghost_nodes };
+
+// Scene options a module may take (physics.mdbc_slip).
+struct BoundaryOptions {
+  int slip = 1;  // MdbcSlip: 0 density only, 1 no-slip, 2 free-slip
+};
+
 class BoundaryModule {
  public:
   virtual ~BoundaryModule() = default;
@@ -48,12 +60,14 @@ class BoundaryModule {
   virtual std::string reference() const = 0;
   virtual BoundaryPairRule pair_rule() const = 0;
   virtual std::size_t bytes_per_boundary_particle() const { return 0; }
+  virtual BoundaryPrepareKind prepare_kind() const { return BoundaryPrepareKind::none; }
+  virtual BoundaryOptions options() const { return {}; }
   virtual void prepare(const PrepareContext&) {}
 };
 
 // Registry (boundaries/registry.cpp): scene name -> module. Throws std::invalid_argument
 // naming the available modules when the name is unknown.
-std::unique_ptr<BoundaryModule> make_boundary_module(const std::string& name);
+std::unique_ptr<BoundaryModule> make_boundary_module(const std::string& name, const BoundaryOptions& options = {});
 std::vector<std::string> boundary_module_names();
 
 }  // namespace breach

@@ -201,6 +201,24 @@ std::vector<Aabb> box_material(const WallBlock& w, const OpenFaces& o, double t,
   return out;
 }
 
+// Whether a contact between walls of codes a and b can open during the run: they belong to
+// different rigid groups and one of them moves. The rising gate's underside and the bed
+// under it separate at once; the strips of the tank's side walls that the gate slides along
+// are uncovered as its lower edge passes. Such surfaces are wetted from the start (their
+// ghost nodes lie in the other block until the gap opens, where mDBC's submerged check
+// leaves the particle a plain wall particle).
+bool separates(const Scene& scene, code_t a, code_t b, const Vec3d& /*n*/) {
+  if (a == b) return false;
+  for (code_t c : {a, b}) {
+    if (c < kBodyBase) continue;
+    const std::size_t i = static_cast<std::size_t>(c - kBodyBase);
+    if (i >= scene.bodies.size()) continue;
+    for (const MotionSegment& m : scene.bodies[i].motion)
+      if (m.velocity[0] != 0 || m.velocity[1] != 0 || m.velocity[2] != 0) return true;
+  }
+  return false;
+}
+
 struct Block {
   code_t code;
   std::vector<Tri> tris;  // before contact removal
@@ -369,7 +387,8 @@ WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& ps, Norm
       if (dim == 2) probe[1] = 0;
       bool covered = false;
       for (std::size_t j = 0; j < blocks.size() && !covered; ++j)
-        if (j != k) covered = blocks[j].material->contains(probe);
+        if (j != k && blocks[j].material->contains(probe))
+          covered = !separates(scene, blocks[k].code, blocks[j].code, t.n);
       if (!covered) s.tris.push_back(t);
     }
   }

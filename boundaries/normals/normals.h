@@ -18,10 +18,10 @@
 // build_particles (cell semantics) wall layers sit dp/2, 3dp/2, ... behind them; with
 // build_particles_on_nodes the first layer lies on them.
 //
-// Contacts. A part of a block's surface that touches the wall material of ANOTHER block (of
-// any code) is not wetted at set-up and is removed: the gate's underside resting on the bed
-// and, in 3D, its sides against the tank walls; the bed under the gate; two touching fixed
-// blocks. The test is: the point pushed 1e-6 dp off the surface toward the fluid lies in the
+// Contacts. A part of a block's surface that touches the wall material of ANOTHER block is
+// removed, unless the contact can open during the run (different rigid groups, one of them
+// moving): two touching fixed blocks are removed; the rising gate's underside, the bed under
+// it and the side-wall strips it slides along are kept (wetted from the start). The test is: the point pushed 1e-6 dp off the surface toward the fluid lies in the
 // other block's wall material (box "outside": the shell of thickness layers*dp outside the
 // box, not beyond an open face; "inside": slabs of that thickness inside the closed faces;
 // "solid": the box; meshes likewise with the inside test and the distance). Box faces are
@@ -66,9 +66,8 @@
 //
 // Moving bodies: Breach moves bodies by translation only (piecewise-constant velocity), so
 // normal and ghost offset are invariant and are computed once, in the set-up position; the
-// ghost node moves with its particle. Rotations are not supported. Contacts are those at
-// set-up: when the gate rises, its underside particles keep the normals of rule 1 to its
-// nearest wetted face and the bed under it keeps rule 2.
+// ghost node moves with its particle. Rotations are not supported. Contacts that open
+// (the gate's underside, the bed under it) are wetted from the start.
 //
 // Cost: O(T log T) to build one AABB tree (T triangles) per code, then per particle one
 // closest-point query and one small box query, O(N log T), OpenMP-parallel.

@@ -192,12 +192,14 @@ struct ForcePass {
         }
       }
 
+      // A boundary neighbour: DBC cancels the particle's DDT (rule ddt_off_near_boundary);
+      // mDBC's wall densities are fluid-like and enter the sum like fluid neighbours.
       if constexpr (Ddt == DensityDiffusionKind::molteni) {
-        if (!fluid_j) boundary_nb = true;
+        if (!fluid_j && p.rule.ddt_off_near_boundary) boundary_nb = true;
         else ddt += m_j * (rho_i / rho_j - real(1)) * (fr * r2) * inv_r2e;
       } else if constexpr (Ddt == DensityDiffusionKind::fourtakas ||
                            Ddt == DensityDiffusionKind::fourtakas_full) {
-        if (!fluid_j) {
+        if (!fluid_j && (p.rule.ddt_off_near_boundary || Ddt == DensityDiffusionKind::fourtakas_full)) {
           boundary_nb = true;
         } else {
           const real rho_h =

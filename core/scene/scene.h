@@ -133,6 +133,7 @@ struct PhysicsSpec {
   double viscous_dt_relaxation = 0.2;     // lambda in dt_nu = h^2 / (lambda nu_max), before the CFL
   double cfl = 0.2;
   std::string boundary = "dbc";
+  std::string mdbc_slip = "no-slip";      // mdbc only: "no-slip", "free-slip" or "density"
   InitialDensity initial_density = InitialDensity::hydrostatic;
 };
 

@@ -437,7 +437,7 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                  "still_water_height", "gamma", "viscosity", "artificial_alpha",
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
                  "integrator", "verlet_steps", "cfl", "boundary", "initial_density", "shear_rate",
-                 "viscous_form", "viscous_dt_relaxation"});
+                 "viscous_form", "viscous_dt_relaxation", "mdbc_slip"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
                                            {"cubic", KernelKind::cubic}};
   ph.kernel = opt_choice(p, "kernel", kernels).value_or(ph.kernel);
@@ -492,14 +492,19 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
   }
 
   if (const auto b = opt_string(p, "boundary")) {
-    if (*b == "mdbc" || *b == "ghost")
+    if (*b == "ghost")
       fail(p.get("boundary"), p.key("boundary"),
-           fmt::format("boundary module '{}' is not available yet (planned: issue 6); available: dbc",
-                       *b));
-    if (*b != "dbc")
+           "boundary module 'ghost' is not available yet (planned: issue 6); available: dbc, mdbc");
+    if (*b != "dbc" && *b != "mdbc")
       fail(p.get("boundary"), p.key("boundary"),
-           fmt::format("unknown boundary module '{}'; available: dbc (planned: mdbc, ghost)", *b));
+           fmt::format("unknown boundary module '{}'; available: dbc, mdbc (planned: ghost)", *b));
     ph.boundary = *b;
+  }
+  static const Choices<std::string> slips{{"no-slip", "no-slip"}, {"free-slip", "free-slip"}, {"density", "density"}};
+  if (const auto sl = opt_choice(p, "mdbc_slip", slips)) {
+    if (ph.boundary != "mdbc")
+      fail(p.get("mdbc_slip"), p.key("mdbc_slip"), "only used with boundary = 'mdbc'");
+    ph.mdbc_slip = *sl;
   }
 
   static const Choices<ShearRateKind> rates{{"sph", ShearRateKind::sph}, {"fda", ShearRateKind::fda}};

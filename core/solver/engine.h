@@ -23,6 +23,7 @@
 #include "core/physics/interaction.h"
 #include "core/solver/engine_base.h"
 #include "core/time/integrators.h"
+#include "boundaries/mdbc/mdbc_pass.h"
 
 namespace breach {
 
@@ -158,7 +159,15 @@ class Engine final : public EngineBase {
         if (s_.viscous_form == ViscousForm::constitutive) sps_.resize(n_);
       }
     }
-    boundary_ = make_boundary_module(s_.boundary);
+    boundary_ = make_boundary_module(s_.boundary, s_.boundary_options);
+    if (boundary_->prepare_kind() == BoundaryPrepareKind::ghost_nodes) {
+      std::vector<Real4> g(n_, Real4{0, 0, 0, 0});
+      for (std::size_t i = 0; i < n_ && i < s_.ghost_offset.size(); ++i)
+        g[i] = Real4{s_.ghost_offset[i][0], s_.ghost_offset[i][1], s_.ghost_offset[i][2], 0};
+      ghost_.upload(g);
+      ghost_by_id_ = std::move(g);  // for restore_state, which brings its own particle order
+      s_.ghost_offset.clear();
+    }
     select_force();
     sort_particles();
     initial_density();
@@ -183,7 +192,7 @@ class Engine final : public EngineBase {
     std::size_t b = pos_.bytes() + vel_rho_.bytes() + id_.bytes() + ace_drho_.bytes() + visc_dt_.bytes() +
                     acc2_.bytes() + vel2_.bytes() + rho_dev_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
-                    vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes();
+                    vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes();
     return n_ ? b / n_ : 0;
   }
 
@@ -251,6 +260,11 @@ class Engine final : public EngineBase {
     vel_rho_.upload(st.velocity_density);
     if (vel_rho_prev_.size()) vel_rho_prev_.upload(st.velocity_density_prev);
     id_.upload(st.id);
+    if (ghost_.size()) {  // the ghost offsets follow the restored particle order
+      std::vector<Real4> g(n_);
+      for (std::size_t k = 0; k < n_; ++k) g[k] = ghost_by_id_[st.id[k]];
+      ghost_.upload(g);
+    }
     // The cell list is rebuilt by the next step's sort; sample() before it needs it now.
     sort_particles();
   }
@@ -326,6 +340,7 @@ class Engine final : public EngineBase {
     cells_.permute(pos_, tmp4_);
     cells_.permute(vel_rho_, tmp4_);
     if (vel_rho_prev_.size()) cells_.permute(vel_rho_prev_, tmp4_);
+    if (ghost_.size()) cells_.permute(ghost_, tmp4_);
     cells_.permute(id_, tmp_u32_);
   }
 
@@ -385,6 +400,19 @@ class Engine final : public EngineBase {
     Kernel k;
     if constexpr (std::is_same_v<Kernel, WendlandC2>) k = e.wendland();
     else k = e.cubic();
+    // The boundary module's device pass (one dispatch point, like the kernel's).
+    if (e.boundary_->prepare_kind() == BoundaryPrepareKind::ghost_nodes) {
+      BodyKinematics bk;
+      bk.n = e.s_.motion.size();
+      for (int b = 0; b < bk.n && b < kMaxBodies; ++b) {
+        const Vec3d v = e.s_.motion.velocity(b, e.t_);
+        bk.velocity[b] = Vec3{real(v[0]), real(v[1]), real(v[2])};
+        bk.delta[b] = Vec3{0, 0, 0};
+      }
+      Exec::for_each(e.n_, MdbcPass<Kernel>{e.grid(), k, real(e.s_.mass_fluid), real(e.s_.rho0), e.s_.dim,
+                                            e.boundary_->options().slip, bk, e.pos_.data(), e.ghost_.data(),
+                                            e.vel_rho_.data()});
+    }
     if constexpr (V == ViscosityKind::laminar_sps) {
       // Smagorinsky constant Cs = 0.12, C_I = 0.0066, Delta = dp / sqrt(dim) (DualSPHysics'
       // dp_sps). DualSPHysics 5.4 also folds a factor 2/3 into (Cs Delta)^2; Breach keeps the
@@ -507,11 +535,12 @@ class Engine final : public EngineBase {
   int verlet_counter_ = 0;
   ForceFn force_ = nullptr;
   std::unique_ptr<BoundaryModule> boundary_;
-  Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_;
+  Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_, ghost_;
   Buffer<Exec, real> visc_dt_, acc2_, vel2_, rho_dev_, nu_, rate_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_;
   Buffer<Exec, std::int32_t> flags_;
   Buffer<Exec, SymTensor> sps_;
+  std::vector<Real4> ghost_by_id_;
   typename Exec::ReduceScratch reduce_scratch_;
 };
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "boundaries/normals/normals.h"
 #include "rheology/registry.h"
 
 namespace breach {
@@ -22,7 +23,11 @@ std::vector<std::string> SolverSetup::active_effects() const {
   if (density_diffusion != DensityDiffusionKind::none)
     e.push_back(std::string("density_diffusion:") + to_string(density_diffusion));
   e.push_back(std::string("integrator:") + to_string(integrator));
-  e.push_back("boundary:" + boundary);
+  e.push_back("boundary:" + boundary +
+              (boundary == "mdbc" ? std::string(boundary_options.slip == 0   ? "(density)"
+                                                : boundary_options.slip == 2 ? "(free-slip)"
+                                                                             : "(no-slip)")
+                                  : std::string()));
   if (kernel == KernelKind::cubic) e.push_back("tensile_correction");
   if (motion.size() > 0) e.push_back("imposed_motion:" + std::to_string(motion.size()));
   for (int a = 0; a < 3; ++a)
@@ -117,6 +122,13 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.max_steps = scene.run.max_steps;
   s.domain = scene.domain;
   s.boundary = ph.boundary;
+  s.boundary_options.slip = ph.mdbc_slip == "density" ? 0 : ph.mdbc_slip == "free-slip" ? 2 : 1;
+  if (make_boundary_module(s.boundary, s.boundary_options)->prepare_kind() == BoundaryPrepareKind::ghost_nodes) {
+    const WallNormals wn = compute_wall_normals(scene, particles);
+    s.ghost_offset.resize(particles.size());
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      for (int a = 0; a < 3; ++a) s.ghost_offset[i][a] = float(wn.ghost_offset[i][a]);
+  }
   s.density_band = scene.run.density_band;
   s.max_out_fraction = scene.run.max_out_fraction;
   s.dt_collapse_steps = scene.run.dt_collapse_steps;

@@ -2,6 +2,7 @@
 // time-step limits), in physical units, with the formulas of PHYSICS.md sections 1, 2, 5.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "core/motion/imposed_motion.h"
 #include "core/scene/geometry.h"
 #include "core/scene/scene.h"
+#include "boundaries/boundary_module.h"
 #include "rheology/any_law.h"
 
 namespace breach {
@@ -47,6 +49,10 @@ struct SolverSetup {
   DomainSpec domain;
   ImposedMotion motion;
   std::string boundary = "dbc";
+  BoundaryOptions boundary_options;
+  // mdbc: x_ghost - x_b per particle (index = particle id; zero for fluid), from
+  // boundaries/normals (CGAL); empty for modules that need no ghost nodes.
+  std::vector<std::array<float, 3>> ghost_offset;
   double density_band = 0.3;
   double max_out_fraction = 0.01;
   long dt_collapse_steps = 100;

@@ -309,6 +309,36 @@ void check_gate(int dim) {
 }
 
 TEST(WallNormals, GateLowerEdge2D) { check_gate(2); }
+
+// A rising gate (velocity along the underside's normal): the underside and the bed under
+// it are wetted from the start, since the gap opens as the gate rises; so are (3D) the
+// side-wall strips it slides along, which its lower edge uncovers.
+TEST(WallNormals, RisingGateUndersideIsWetted) {
+  for (int dim : {2, 3}) {
+    Scene s = gate_scene(dim);
+    MotionSegment up;
+    up.velocity = {0, 0, 0.17};
+    s.bodies[0].motion.push_back(up);
+    const ParticleSet ps = build_particles(s);
+    const WallNormals wn = compute_wall_normals(s, ps);
+    const double y = dim == 3 ? 0.105 : 0;
+    const long bottom = find(ps, {0.315, y, 0.005}), bed = find(ps, {0.315, y, -0.005});
+    ASSERT_GE(bottom, 0);
+    ASSERT_GE(bed, 0);
+    expect_vec(wn.normal[bottom], {0, 0, -1}, 1e-9, "gate underside");
+    expect_vec(plus(ps.position[bottom], wn.ghost_offset[bottom]), {0.315, y, -0.005}, 1e-9, "underside ghost");
+    expect_vec(wn.normal[bed], {0, 0, 1}, 1e-9, "bed under the gate");
+    // The gate's lower edge: equidistant from the upstream face and the underside.
+    expect_vec(wn.normal[find(ps, {0.305, y, 0.005})], {-kS2, 0, -kS2}, 1e-9, "gate lower edge");
+    if (dim == 3) {  // a gate particle against the side wall, and the side wall behind it
+      const long side = find(ps, {0.315, 0.005, 0.155}), tank = find(ps, {0.315, -0.005, 0.155});
+      ASSERT_GE(side, 0);
+      ASSERT_GE(tank, 0);
+      expect_vec(wn.normal[side], {0, -1, 0}, 1e-9, "gate side");
+      expect_vec(wn.normal[tank], {0, 1, 0}, 1e-9, "side wall behind the gate");
+    }
+  }
+}
 TEST(WallNormals, GateLowerEdge3D) { check_gate(3); }
 
 TEST(WallNormals, TwoDimensionalResultsLieInTheXZPlane) {
@@ -573,7 +603,14 @@ TEST(WallNormals, CasesGhostsOnTheFluidSide) {
     const WallNormals wn = compute_wall_normals(s, ps, r);
     expect_consistent(ps, wn);
     EXPECT_EQ(r.boundary, ps.n_wall + ps.n_body) << f;
-    EXPECT_EQ(r.fluid_side, 0u) << f;
+    // A moving body resting on a wall (the rising gate on the bed): the contact opens, so its
+    // surfaces are wetted from the start and ghosts there lie in the other block until the
+    // gap opens (see normals.h, "Contacts").
+    bool moving = false;
+    for (const auto& b : s.bodies)
+      for (const auto& m : b.motion) moving = moving || m.velocity[0] != 0 || m.velocity[1] != 0 || m.velocity[2] != 0;
+    if (!moving) EXPECT_EQ(r.fluid_side, 0u) << f;
+    else EXPECT_LE(r.fluid_side, 8u) << f;
     EXPECT_EQ(r.no_surface, 0u) << f;
     std::size_t bad = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -581,7 +618,10 @@ TEST(WallNormals, CasesGhostsOnTheFluidSide) {
       const Vec3d ghost = plus(ps.position[i], wn.ghost_offset[i]);
       const double along = wn.normal[i][0] * wn.ghost_offset[i][0] + wn.normal[i][1] * wn.ghost_offset[i][1] +
                            wn.normal[i][2] * wn.ghost_offset[i][2];
-      if (wall_holding(s, ghost) >= 0 || along <= 0 || wn.distance[i] <= 0) {
+      const int holder = wall_holding(s, ghost);
+      const std::string own_body = is_body(ps.code[i]) ? s.bodies[ps.code[i] - kBodyBase].name : std::string();
+      const bool opens = moving && holder >= 0 && s.walls[holder].body != own_body;
+      if ((holder >= 0 && !opens) || along <= 0 || wn.distance[i] <= 0) {
         if (++bad <= 5)
           ADD_FAILURE() << f << ": particle " << i << " at (" << ps.position[i][0] << ", " << ps.position[i][1] << ", "
                         << ps.position[i][2] << ") ghost (" << ghost[0] << ", " << ghost[1] << ", " << ghost[2]

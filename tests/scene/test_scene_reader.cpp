@@ -458,8 +458,8 @@ const BadCase kBadCases[] = {
     {"syntax_error.toml", {}, nullptr, 5, "", "TOML syntax error"},
     {"bad_set.toml", {"wall.3.layers=2"}, "--set", 0, "wall.3.layers",
      "index 3 is out of range: 'wall' has 1 element"},
-    {"mdbc_boundary.toml", {}, nullptr, 16, "physics.boundary",
-     "boundary module 'mdbc' is not available yet (planned: issue 6); available: dbc"},
+    {"ghost_boundary.toml", {}, nullptr, 16, "physics.boundary",
+     "boundary module 'ghost' is not available yet (planned: issue 6); available: dbc, mdbc"},
     {"probe_key_of_other_kind.toml", {}, nullptr, 20, "probe[0].point",
      "not used by a kind = 'front' probe; allowed keys here: kind, name, start, end, spacing, "
      "threshold"},

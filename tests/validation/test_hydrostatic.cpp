@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "tests/support/run_helpers.h"
 
@@ -24,10 +25,14 @@ struct Result {
   double potential_scale = 0;    // M g H of the column
   std::int64_t out = 0;
   double min_fluid_z = 1e9, fluid_x_lo = 1e9, fluid_x_hi = -1e9;
+  double gap_dp = 0;             // mean height of the lowest fluid layer above the bed, in dp
+  double bed_pressure_error = 0; // max |p - rho g (H - z)| / (rho g H) of the lowest layer, away from corners
 };
 
-Result run_tank(const std::string& file, double centre_x, double centre_y, double tank_x) {
-  const Scene scene = read_scene(testing::case_path(file), {"output.snapshot_interval=0"});
+Result run_tank(const std::string& file, double centre_x, double centre_y, double tank_x,
+                std::vector<std::string> sets = {}) {
+  sets.push_back("output.snapshot_interval=0");
+  const Scene scene = read_scene(testing::case_path(file), sets);
   RunOptions opt;
   opt.out_dir = testing::temp_dir(file);
   opt.backend = "cpu";
@@ -65,6 +70,19 @@ Result run_tank(const std::string& file, double centre_x, double centre_y, doubl
       res.fluid_x_hi = std::max(res.fluid_x_hi, double(snap.position[i].x));
     }
     res.potential_scale = mass * g * H;
+    // The fluid-wall gap and the pressure along the bed: the lowest fluid layer (particles
+    // within dp/2 of the lowest), more than 2h from the side walls.
+    double zsum = 0, n = 0;
+    for (std::size_t i = 0; i < snap.size(); ++i) {
+      const auto& x = snap.position[i];
+      if (snap.code[i] != kFluid || x.z > res.min_fluid_z + 0.5 * s.dp) continue;
+      if (x.x < 2 * s.h || x.x > tank_x - 2 * s.h) continue;
+      zsum += x.z;
+      n += 1;
+      res.bed_pressure_error = std::max(res.bed_pressure_error,
+                                        std::abs(snap.pressure[i] - s.rho0 * g * (H - x.z)) / (s.rho0 * g * H));
+    }
+    res.gap_dp = n > 0 ? zsum / n / s.dp : 0;
   }));
   EXPECT_TRUE(r.completed) << r.error;
   res.out = r.particles_out;
@@ -74,6 +92,8 @@ Result run_tank(const std::string& file, double centre_x, double centre_y, doubl
               "lowest fluid z %.4f m, fluid x in [%.4f, %.4f] (tank 0..%.2f m)\n",
               file.c_str(), res.max_profile_error, res.ke_peak, res.ke_end, res.potential_scale, res.min_fluid_z,
               res.fluid_x_lo, res.fluid_x_hi, tank_x);
+  std::printf("%s: lowest fluid layer %.3f dp above the bed (a perfect wall: 0.5 dp); its pressure within %.4f rho g H\n",
+              file.c_str(), res.gap_dp, res.bed_pressure_error);
   return res;
 }
 
@@ -96,6 +116,16 @@ void expect_at_rest(const Result& r, double tank_x) {
 }
 
 TEST(Hydrostatic, Tank2DWithDbc) { expect_at_rest(run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0), 1.0); }
+// mDBC (issue 6): the same tank; the lowest fluid layer rests at the wall surface's
+// half-spacing (gap <= 0.6 dp) and the bed pressure follows rho g (H - z). Measured
+// (dp 0.02 m, 2 s): gap 0.50 dp, bed-row pressure within 1.8 % of rho g H (DBC: 0.50 dp,
+// 2.3 %: with walls initialised to the hydrostatic profile DBC shows no gap here either).
+TEST(Hydrostatic, Tank2DWithMdbc) {
+  const Result r = run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0, {"physics.boundary=mdbc"});
+  expect_at_rest(r, 1.0);
+  EXPECT_LE(r.gap_dp, 0.6);
+  EXPECT_LT(r.bed_pressure_error, 0.025);
+}
 TEST(Hydrostatic, Tank3DWithDbc) { expect_at_rest(run_tank("hydrostatic3d.toml", 0.15, 0.15, 0.3), 0.3); }
 
 }  // namespace

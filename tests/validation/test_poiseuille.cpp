@@ -7,44 +7,62 @@
 
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include "tests/support/run_helpers.h"
 
 namespace breach {
 namespace {
 
-TEST(Poiseuille, NewtonianWithDbcWallsReported) {
-  const Scene scene = read_scene(testing::case_path("poiseuille2d_newtonian.toml"), {"output.snapshot_interval=0"});
+struct NewtonianResult {
+  double l2 = 0, umax_sim = 0, umax_exact = 0;
+};
+
+NewtonianResult run_newtonian(const std::vector<std::string>& extra) {
+  std::vector<std::string> sets = {"output.snapshot_interval=0"};
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  const Scene scene = read_scene(testing::case_path("poiseuille2d_newtonian.toml"), sets);
   RunOptions opt;
   opt.out_dir = testing::temp_dir("run");
   opt.backend = "cpu";
   opt.quiet = true;
-  double l2 = 0, umax_sim = 0, umax_exact = 0;
+  NewtonianResult res;
   const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup& s) {
     if (e.time() < s.t_end - 1e-9) return;
     const HostSnapshot snap = e.snapshot();
     const double b = 0.05, g = s.gravity[0], nu = s.nu;
     double sum2 = 0;
     std::size_t n = 0;
-    umax_exact = g / (2 * nu) * b * b;
+    res.umax_exact = g / (2 * nu) * b * b;
     for (std::size_t i = 0; i < snap.size(); ++i) {
       if (snap.code[i] != kFluid) continue;
       const double z = snap.position[i].z, u = snap.velocity_density[i].x;
       const double exact = g / (2 * nu) * (b * b - z * z);
       sum2 += (u - exact) * (u - exact);
-      umax_sim = std::max(umax_sim, u);
+      res.umax_sim = std::max(res.umax_sim, u);
       ++n;
     }
-    l2 = std::sqrt(sum2 / double(n)) / umax_exact;
+    res.l2 = std::sqrt(sum2 / double(n)) / res.umax_exact;
   }));
-  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_TRUE(r.completed) << r.error;
   EXPECT_EQ(r.particles_out, 0);
-  std::printf("Poiseuille (Newtonian, DBC, dp = b/20): L2 error %.4f of the centreline speed; centreline %.4f m/s "
+  std::printf("Poiseuille (Newtonian, %s, dp = b/20): L2 error %.4f of the centreline speed; centreline %.4f m/s "
               "vs exact %.4f m/s\n",
-              l2, umax_sim, umax_exact);
+              scene.physics.boundary.c_str(), res.l2, res.umax_sim, res.umax_exact);
+  return res;
+}
+
+TEST(Poiseuille, NewtonianWithDbcWallsReported) {
+  const NewtonianResult r = run_newtonian({});
   // Measured 7.3 % (README.md); the bound catches a regression, it is not the target.
-  EXPECT_LT(l2, 0.10);
-  EXPECT_GT(umax_sim, umax_exact);  // DBC slips: the flow is faster than the no-slip solution
+  EXPECT_LT(r.l2, 0.10);
+  EXPECT_GT(r.umax_sim, r.umax_exact);  // DBC slips: the flow is faster than the no-slip solution
+}
+
+// mDBC no-slip (issue 6): within 1 %. Measured 0.64 % (t = 7.5 s, 3 diffusion times).
+TEST(Poiseuille, NewtonianWithMdbcWallsWithinOnePercent) {
+  const NewtonianResult r = run_newtonian({"physics.boundary=mdbc"});
+  EXPECT_LT(r.l2, 0.01);
 }
 
 }  // namespace

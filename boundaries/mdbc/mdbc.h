@@ -1,0 +1,33 @@
+// Breach: modified dynamic boundary conditions, mDBC (English et al. 2022; PHYSICS.md 7.2):
+// DBC particles whose density (and velocity, for the no-slip and free-slip modes) are set
+// before every force pass from the fluid at their ghost nodes (mdbc_pass.h), with the ghost
+// offsets of boundaries/normals (CGAL). Fluid particles next to the wall keep their density
+// diffusion (the wall's density is a fluid-like value, not a DBC compression), and the
+// non-Newtonian terms use the extrapolated wall velocity as it is (no mirror: it already is
+// 2 v_wall - v_ghost in no-slip mode).
+#pragma once
+
+#include "boundaries/boundary_module.h"
+#include "boundaries/mdbc/mdbc_pass.h"
+
+namespace breach {
+
+class ModifiedDynamicBoundary final : public BoundaryModule {
+ public:
+  explicit ModifiedDynamicBoundary(BoundaryOptions o) : o_(o) {}
+  std::string name() const override { return "mdbc"; }
+  std::string reference() const override {
+    return "English et al. (2022), Comput. Part. Mech. 9:1, doi:10.1007/s40571-021-00403-3";
+  }
+  BoundaryPairRule pair_rule() const override {
+    return BoundaryPairRule{false, true, o_.slip == int(MdbcSlip::density)};
+  }
+  std::size_t bytes_per_boundary_particle() const override { return 16; }  // ghost offset
+  BoundaryPrepareKind prepare_kind() const override { return BoundaryPrepareKind::ghost_nodes; }
+  BoundaryOptions options() const override { return o_; }
+
+ private:
+  BoundaryOptions o_;
+};
+
+}  // namespace breach
