@@ -30,6 +30,8 @@ ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::stri
     if (spec.kind == ProbeKind::pressure) {
       p.points.push_back(spec.point);
       quantity = "pressure_Pa";
+    } else if (spec.kind == ProbeKind::force) {
+      quantity = std::string("force_") + "xyz"[spec.component] + (setup.dim == 2 ? "_N_per_m" : "_N");
     } else {
       Vec3d d{spec.end[0] - spec.start[0], spec.end[1] - spec.start[1], spec.end[2] - spec.start[2]};
       const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -55,8 +57,14 @@ ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::stri
 void ProbeSet::observe(EngineBase& engine) {
   for (std::size_t k = 0; k < probes_.size(); ++k) {
     Probe& p = probes_[k];
-    const auto samples = engine.sample(p.points);
     double value = 0;
+    if (p.spec.kind == ProbeKind::force) {
+      value = engine.body_force()[p.spec.component];
+      last_[k] = value;
+      p.csv->append(engine.time(), value);
+      continue;
+    }
+    const auto samples = engine.sample(p.points);
     if (p.spec.kind == ProbeKind::pressure) {
       value = samples[0].kernel_sum >= p.threshold ? samples[0].pressure : 0.0;
     } else {

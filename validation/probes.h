@@ -5,6 +5,8 @@
 //  height    the same along a vertical line from the bed up: the free-surface z.
 //  pressure  Shepard-interpolated pressure at a point (0 where the kernel sum is below
 //            the threshold, i.e. the point is dry).
+//  force     one component of the fluid's force on a [[body]] (pressure and viscous pair
+//            terms of the last force pass), N in 3D, N per metre of depth in 2D.
 // Thresholds default to 0.5 in 3D and 0.4 in 2D (DualSPHysics' gauges). Each probe writes
 // DIR/probes/<name>.csv with header time_s,<quantity>.
 #pragma once

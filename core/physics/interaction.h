@@ -49,6 +49,8 @@ struct InteractionParams {
   rheology::AnyLaw law;
   int fda;           // 1: pairwise shear rate (FDA), 0: per-particle SPH velocity gradient
   int constitutive;  // 1: constitutive (stress-divergence) form, 0: Morris form
+  // Force probe: the code of the body whose pairs are summed into body_force (-2: none).
+  code_t force_code;
 };
 
 // A symmetric tensor per particle, six components xx, xy, xz, yy, yz, zz: the SPS stress
@@ -83,6 +85,7 @@ struct ForcePass {
   Real4* ace_drho;       // out: acceleration without gravity (xyz), drho/dt (w)
   real* visc_dt;         // out: max_j h v_ij.r_ij / (r^2 + eta^2)
   real* nu_pair_max;     // out, non-Newtonian FDA route: max_j of the pair's kinematic viscosity
+  Real4* body_force;     // out (force probe only): this fluid particle's acceleration from the body's particles
 
   BREACH_HD void operator()(int i) const {
     const Real4 pi4 = pos[i];
@@ -111,7 +114,7 @@ struct ForcePass {
       }
     }
 
-    Vec3 acc{0, 0, 0};
+    Vec3 acc{0, 0, 0}, acc_body{0, 0, 0};
     real drho = 0, ddt = 0, visc_max = 0;
     bool boundary_nb = false;
 
@@ -135,6 +138,7 @@ struct ForcePass {
         return;
       }
       drho += m_j * dot(vij, gw) * (rho_i / rho_j);
+      const Vec3 acc_before = acc;
 
       const real p_j = p.eos.pressure(rho_j);
       real pterm = (p_i + p_j) / (rho_i * rho_j);
@@ -194,6 +198,7 @@ struct ForcePass {
 
       // A boundary neighbour: DBC cancels the particle's DDT (rule ddt_off_near_boundary);
       // mDBC's wall densities are fluid-like and enter the sum like fluid neighbours.
+      if (cj == p.force_code) acc_body += acc - acc_before;  // the pair's share, for the force probe
       if constexpr (Ddt == DensityDiffusionKind::molteni) {
         if (!fluid_j && p.rule.ddt_off_near_boundary) boundary_nb = true;
         else ddt += m_j * (rho_i / rho_j - real(1)) * (fr * r2) * inv_r2e;
@@ -220,6 +225,7 @@ struct ForcePass {
     }
     ace_drho[i] = Real4{acc.x, acc.y, acc.z, drho};
     visc_dt[i] = visc_max;
+    if (p.force_code != code_t(-2)) body_force[i] = Real4{acc_body.x, acc_body.y, acc_body.z, 0};
     if constexpr (Visc == ViscosityKind::non_newtonian)
       if (p.fda) nu_pair_max[i] = nu_pair;
   }

@@ -125,11 +125,21 @@ std::vector<Vec3d> box_shell_outside(const Shape& s, double dp, int dim, int lay
         const AxisNode* n[3] = {&nx, &ny, &nz};
         if (nx.interior && ny.interior && nz.interior) continue;  // strictly inside the box
         bool keep = true;
+        // Along another axis a node counts as "inside" the open face when it is interior, or
+        // on a plane that is itself open: where two open faces meet (a channel open at both
+        // ends and on top) their common edge carries no wall.
+        const auto inside_or_open = [&](int b) {
+          const AxisNode& c = *n[b];
+          if (c.interior) return true;
+          for (const OpenFace& g : open)
+            if (g.axis == b && ((g.sign > 0 && c.on_max) || (g.sign < 0 && c.on_min))) return true;
+          return false;
+        };
         for (const OpenFace& f : open) {
           const AxisNode& c = *n[f.axis];
           const bool beyond = f.sign > 0 ? c.above : c.below;
           const bool on_plane = f.sign > 0 ? c.on_max : c.on_min;
-          const bool others_inside = n[(f.axis + 1) % 3]->interior && n[(f.axis + 2) % 3]->interior;
+          const bool others_inside = inside_or_open((f.axis + 1) % 3) && inside_or_open((f.axis + 2) % 3);
           if (beyond || (on_plane && others_inside)) {
             keep = false;
             break;

@@ -60,6 +60,7 @@ const char* to_string(ProbeKind k) {
     case ProbeKind::front: return "front";
     case ProbeKind::height: return "height";
     case ProbeKind::pressure: return "pressure";
+    case ProbeKind::force: return "force";
   }
   return "?";
 }

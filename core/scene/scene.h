@@ -53,7 +53,7 @@ enum class ShearRateKind { sph, fda };
 enum class ViscousForm { morris, constitutive };
 enum class InitialDensity { hydrostatic, uniform };
 enum class ShapeKind { box, mesh };
-enum class ProbeKind { front, height, pressure };
+enum class ProbeKind { front, height, pressure, force };
 
 struct DomainSpec {
   int dim = 3;                           // 2 (x-z plane, y = 0) or 3
@@ -164,6 +164,8 @@ struct ProbeSpec {
   Vec3d point{0, 0, 0};                   // pressure probe, m
   double spacing = 0;                     // m between samples; 0 = dp/2
   double threshold = 0;                   // kernel-sum threshold; 0 = 0.5 (3D) / 0.4 (2D)
+  std::string body;                       // force probe: the [[body]] whose fluid force is measured
+  int component = 0;                      // force probe: 0 x, 1 y, 2 z
 };
 
 struct Scene {

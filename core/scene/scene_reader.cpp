@@ -706,16 +706,18 @@ Scene Reader::convert(toml::table& doc) {
 
   // Probes.
   static const Choices<ProbeKind> probe_kinds{
-      {"front", ProbeKind::front}, {"height", ProbeKind::height}, {"pressure", ProbeKind::pressure}};
+      {"front", ProbeKind::front}, {"height", ProbeKind::height}, {"pressure", ProbeKind::pressure},
+      {"force", ProbeKind::force}};
   for (const Tbl& p : tables(root, "probe")) {
     ProbeSpec ps;
     if (!p.get("kind")) missing(p, "kind");
     ps.kind = *opt_choice(p, "kind", probe_kinds);
-    const bool line = ps.kind != ProbeKind::pressure;
+    const bool line = ps.kind == ProbeKind::front || ps.kind == ProbeKind::height;
     const Names line_keys{"start", "end", "spacing", "threshold"};
     const Names point_keys{"point"};
-    check_keys(p, concat({"kind", "name"}, line ? line_keys : point_keys),
-               line ? point_keys : line_keys,
+    const Names force_keys{"body", "component"};
+    const Names own = line ? line_keys : ps.kind == ProbeKind::force ? force_keys : point_keys;
+    check_keys(p, concat({"kind", "name"}, own), concat(concat(line_keys, point_keys), force_keys),
                fmt::format("by a kind = '{}' probe", to_string(ps.kind)));
     ps.name = req_string(p, "name");
     if (!is_bare_key(ps.name))
@@ -735,6 +737,17 @@ Scene Reader::convert(toml::table& doc) {
         fail(p.get("end"), p.key("end"), "expected end != start: a line probe needs a length");
       ps.spacing = opt_number(p, "spacing", Range::nonneg, "m").value_or(0.0);
       ps.threshold = opt_number(p, "threshold", Range::nonneg, "").value_or(0.0);
+    } else if (ps.kind == ProbeKind::force) {
+      ps.body = req_string(p, "body", note);
+      if (!contains(body_names, ps.body))
+        fail(p.get("body"), p.key("body"),
+             fmt::format("no [[body]] named '{}'; defined: {}", ps.body, defined(body_names)));
+      static const Choices<int> comps{{"x", 0}, {"y", 1}, {"z", 2}};
+      ps.component = opt_choice(p, "component", comps).value_or(0);
+      for (const auto& q : sc.probes)
+        if (q.kind == ProbeKind::force && q.body != ps.body)
+          fail(p.get("body"), p.key("body"),
+               fmt::format("force probes of one run must name one body (probe '{}' names '{}')", q.name, q.body));
     } else {
       ps.point = req_vec3(p, "point", "m", note);
     }

@@ -159,6 +159,7 @@ class Engine final : public EngineBase {
         if (s_.viscous_form == ViscousForm::constitutive) sps_.resize(n_);
       }
     }
+    if (s_.force_body >= 0) body_force_.resize(n_);
     boundary_ = make_boundary_module(s_.boundary, s_.boundary_options);
     if (boundary_->prepare_kind() == BoundaryPrepareKind::ghost_nodes) {
       std::vector<Real4> g(n_, Real4{0, 0, 0, 0});
@@ -192,7 +193,8 @@ class Engine final : public EngineBase {
     std::size_t b = pos_.bytes() + vel_rho_.bytes() + id_.bytes() + ace_drho_.bytes() + visc_dt_.bytes() +
                     acc2_.bytes() + vel2_.bytes() + rho_dev_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
-                    vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes();
+                    vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
+                    body_force_.bytes();
     return n_ ? b / n_ : 0;
   }
 
@@ -322,6 +324,22 @@ class Engine final : public EngineBase {
     return out;
   }
 
+  // Force of the fluid on the force probe's body (N; N/m in 2D), from the last force pass:
+  // minus the sum over fluid particles of m_i times their acceleration from the body's
+  // particles (pressure and viscous terms; gravity acts on the fluid, not here).
+  Vec3d body_force() override {
+    if (!body_force_.size()) return Vec3d{0, 0, 0};
+    const auto f = body_force_.download();
+    double s[3] = {0, 0, 0};
+    for (const auto& a : f) {
+      s[0] += a.x;
+      s[1] += a.y;
+      s[2] += a.z;
+    }
+    const double m = s_.mass_fluid;
+    return Vec3d{-m * s[0], -m * s[1], -m * s[2]};
+  }
+
   std::int64_t count_out() override {
     Exec::for_each(n_, passes::CountOut{pos_.data(), flags_.data()});
     return Exec::reduce_sum(flags_.data(), n_, reduce_scratch_);
@@ -391,6 +409,7 @@ class Engine final : public EngineBase {
     p.law = s_.law;
     p.fda = s_.shear_rate == ShearRateKind::fda;
     p.constitutive = s_.viscous_form == ViscousForm::constitutive;
+    p.force_code = s_.force_body >= 0 ? code_t(kBodyBase + s_.force_body) : code_t(-2);
     return p;
   }
 
@@ -426,7 +445,8 @@ class Engine final : public EngineBase {
         passes::StrainRateLauncher<Exec, Kernel>::run(e, k);
     }
     ForcePass<Kernel, V, D> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.sps_.data(),
-                              e.nu_.data(), e.ace_drho_.data(), e.visc_dt_.data(), e.nu_.data()};
+                              e.nu_.data(), e.ace_drho_.data(), e.visc_dt_.data(), e.nu_.data(),
+                              e.body_force_.data()};
     Exec::for_each_dynamic(e.n_, f);
   }
 
@@ -535,7 +555,7 @@ class Engine final : public EngineBase {
   int verlet_counter_ = 0;
   ForceFn force_ = nullptr;
   std::unique_ptr<BoundaryModule> boundary_;
-  Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_, ghost_;
+  Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_, ghost_, body_force_;
   Buffer<Exec, real> visc_dt_, acc2_, vel2_, rho_dev_, nu_, rate_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_;
   Buffer<Exec, std::int32_t> flags_;

@@ -43,6 +43,8 @@ class EngineBase {
   virtual HostSnapshot snapshot() = 0;
   virtual std::vector<Sample> sample(const std::vector<Vec3d>& points) = 0;
   virtual std::int64_t count_out() = 0;
+  // Force of the fluid on the body named by the scene's force probes (zero without one).
+  virtual Vec3d body_force() = 0;
   virtual std::size_t size() const = 0;
   virtual std::size_t bytes_per_particle() const = 0;
   virtual std::string backend() const = 0;

@@ -28,6 +28,7 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s) {
   b += s.integrator == IntegratorKind::verlet ? 16 : 32;
   if (s.viscosity == ViscosityKind::laminar_sps) b += 24;
   if (!s.ghost_offset.empty()) b += 16;  // mdbc ghost offsets
+  if (s.force_body >= 0) b += 16;        // force probe accumulator
   if (s.non_newtonian) {
     b += 4;  // apparent viscosity (per particle, or the per-pair maximum with FDA)
     if (s.shear_rate == ShearRateKind::sph) {

@@ -133,6 +133,10 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.max_out_fraction = scene.run.max_out_fraction;
   s.dt_collapse_steps = scene.run.dt_collapse_steps;
   s.motion = ImposedMotion(scene.bodies);
+  for (const auto& pr : scene.probes)
+    if (pr.kind == ProbeKind::force)
+      for (std::size_t b = 0; b < scene.bodies.size(); ++b)
+        if (scene.bodies[b].name == pr.body) s.force_body = int(b);
   // Every particle must start inside the domain (wall layers included): one that does not
   // would be counted as lost at the first step.
   for (std::size_t i = 0; i < particles.size(); ++i) {

@@ -53,6 +53,7 @@ struct SolverSetup {
   // mdbc: x_ghost - x_b per particle (index = particle id; zero for fluid), from
   // boundaries/normals (CGAL); empty for modules that need no ghost nodes.
   std::vector<std::array<float, 3>> ghost_offset;
+  int force_body = -1;       // body whose fluid force is measured (a force probe), or -1
   double density_band = 0.3;
   double max_out_fraction = 0.01;
   long dt_collapse_steps = 100;

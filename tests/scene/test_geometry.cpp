@@ -196,6 +196,17 @@ TEST(Geometry, FluidBox2D) {
   for (const Vec3d& p : ps.position) EXPECT_EQ(p[1], 0.0);
 }
 
+// A bed alone: a 2D box open at both ends and on top keeps only the rows under it. The
+// node where two open planes meet (the open end's edge at the open top) carries no wall:
+// it stood inside the gap of a Couette channel and was dragged through the fluid by the lid.
+TEST(Geometry, BedOnlyBoxHasNoStrayEdgeNodes) {
+  Scene s = make_scene(2, 0.001);
+  s.walls.push_back(wall(box({0, 0, 0}, {0.01, 0, 0.02}), 3, "outside", {"-x", "+x", "+z"}));
+  const ParticleSet ps = build_particles(s);  // cell semantics: 10 columns x 3 layers
+  EXPECT_EQ(ps.size(), 30u);
+  for (const Vec3d& p : ps.position) EXPECT_LT(p[2], 0.0) << "wall node above the bed surface at x = " << p[0];
+}
+
 TEST(Geometry, OpenTopTankTwoLayers) {
   // Box 0..1 x 0..0.5 x 0..0.5, dp 0.1, layers 2, open +z.
   // Lattice -0.1..1.1 x -0.1..0.6 x -0.1..0.6: 13 x 8 x 8 = 832 nodes; strictly inside the

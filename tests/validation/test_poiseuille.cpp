@@ -6,10 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <vector>
 
 #include "tests/support/run_helpers.h"
+#include "validation/probes.h"
+#include "validation/reference_series.h"
 
 namespace breach {
 namespace {
@@ -122,6 +126,66 @@ TEST(Poiseuille, CarbopolHerschelBulkleyReported) {
   // Measured 0.286 (README.md): far from issue 3's 3 %; the bound catches a regression.
   EXPECT_LT(l2, 0.35);
   EXPECT_GT(uc, 0.5 * ue);
+}
+
+}  // namespace
+}  // namespace breach
+
+namespace breach {
+namespace {
+
+// Plane Couette flow (PHYSICS.md 12.3; cases/couette2d_carbopol.toml): the fluid's drag on
+// the moving lid, averaged over the last half of the run (t > 0.15 s, steady after
+// ~0.05 s), against the exact wall shear stress. mDBC walls.
+double couette_wall_stress(const std::vector<std::string>& sets, bool newtonian_law = false) {
+  const std::string path = testing::case_path("couette2d_carbopol.toml");
+  std::ifstream f(path);
+  std::stringstream text;
+  text << f.rdbuf();
+  std::string t = text.str();
+  if (newtonian_law) {  // the same channel with a power law of n = 1: a Newtonian fluid through the law path
+    const auto b = t.find("rheology = \"herschel-bulkley\"");
+    const auto e = t.find("eta_max", b);
+    t = t.substr(0, b) + "rheology = \"power-law\"\nK = 10.0\nn = 1.0\n" + t.substr(e);
+  }
+  const Scene scene = read_scene_string(t, path, sets);
+  RunOptions opt;
+  opt.out_dir = testing::temp_dir(newtonian_law ? "couette_newtonian" : "couette_carbopol");
+  opt.backend = "cpu";
+  opt.quiet = true;
+  const RunResult r = run_scene(scene, opt, validation::scene_probes());
+  EXPECT_TRUE(r.completed) << r.error;
+  EXPECT_EQ(r.particles_out, 0);
+  const auto s = validation::read_series_csv(opt.out_dir + "/probes/lid_drag.csv");
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < s.t.size(); ++k)
+    if (s.t[k] > 0.15) {
+      sum += s.v[k];
+      ++n;
+    }
+  const double L = scene.domain.max[0] - scene.domain.min[0];
+  return -sum / n / L;  // Pa: the lid is dragged back by the fluid
+}
+
+// A Newtonian fluid through the law path (power law, n = 1, K = 10 Pa s): tau_w = K U / H
+// = 100 Pa. Measured 99.86 Pa (0.14 %).
+TEST(Couette, NewtonianWallStressWithMdbcWithinOnePercent) {
+  const double tau = couette_wall_stress({}, true);
+  std::printf("Couette (Newtonian law, mDBC): wall shear stress %.3f Pa vs exact 100 Pa\n", tau);
+  EXPECT_NEAR(tau, 100.0, 1.0);
+}
+
+// The paper's Carbopol: tau_w = tau_y + K (U/H)^n = 97.43 Pa. Measured 110.5 Pa (+13 %):
+// issue 3 asks for 3 %; reported with a regression bound until the near-wall viscosity is
+// understood (the mean shear rate is 9.9 1/s, so the law's stress in the gap is right; the
+// excess is in the wall pairs).
+TEST(Couette, CarbopolWallStressWithMdbcReported) {
+  const double tau = couette_wall_stress({});
+  const double exact = 57.12 + 15.35 * std::pow(10.0, 0.42);
+  std::printf("Couette (Carbopol HB, mDBC): wall shear stress %.3f Pa vs exact %.3f Pa (%.1f %%)\n", tau, exact,
+              100 * (tau / exact - 1));
+  EXPECT_NEAR(tau, exact, 0.2 * exact);
 }
 
 }  // namespace
