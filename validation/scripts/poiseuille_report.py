@@ -31,7 +31,7 @@ except ImportError:  # Python < 3.11
 
 def exact_profile(z, law, G, b):
     tau_y = law.get("tau_y", 0.0)
-    if law["rheology"] == "newtonian":
+    if law.get("rheology", "newtonian") == "newtonian":
         K, n = law["viscosity"], 1.0
     else:
         K, n = law["K"], law["n"]
@@ -87,11 +87,11 @@ def main():
         ph = scene["physics"]
         sr, vf = ph.get("shear_rate", "sph"), ph.get("viscous_form", "morris")
         label = label or os.path.basename(run.rstrip("/"))
-        print(f"{label}: {law['rheology']} {sr}/{vf} dp={dp} t={last['time']:.2f} s: L2 {last['l2']:.4f} "
+        print(f"{label}: {law.get('rheology', 'newtonian')} {sr}/{vf} dp={dp} t={last['time']:.2f} s: L2 {last['l2']:.4f} "
               f"(previous snapshot {prev['l2']:.4f} at t={prev['time']:.2f} s), centreline {last['uc']:.5f} vs "
               f"{last['uc_exact']:.5f} m/s" + (f", plug half-width {last['plug']:.4f} m vs tau_y/G {last['y0']:.4f} m"
                                                  if last["y0"] > 0 else ""))
-        lines.append(f"{label},{law['rheology']},{sr},{vf},{dp},{last['time']:.4f},{last['l2']:.5f},{prev['l2']:.5f},"
+        lines.append(f"{label},{law.get('rheology', 'newtonian')},{sr},{vf},{dp},{last['time']:.4f},{last['l2']:.5f},{prev['l2']:.5f},"
                      f"{last['uc']:.6f},{last['uc_exact']:.6f},{last['plug']:.5f},{last['y0']:.5f}")
         zz = np.linspace(-b, b, 401)
         ax.plot(last["u"], last["z"], ".", ms=2, label=f"Breach t={last['time']:.1f} s")

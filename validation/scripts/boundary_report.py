@@ -1,0 +1,173 @@
+#!/usr/bin/env python3
+"""The boundary-module comparison of issue 6, from `breach run` output directories.
+
+    python3 boundary_report.py --out DIR --gate dbc=RUN mdbc=RUN --slump dbc=RUN mdbc=RUN \
+        [--hydro dbc=RUN mdbc=RUN]
+
+gate  (cases/gate2d_viscous.toml): the first passage of fluid past the gate's downstream
+      face: the first snapshot holding a fluid particle beyond it (DualSPHysics' measure in
+      PHYSICS.md 11; resolution: the snapshot interval) and the first probe time at which the
+      `front` probe (kernel sum, starting 2 mm downstream) sees fluid beyond its start + dp/2;
+      the gate opening at the particle passage (0.17 m/s x t, in dp); and the smallest
+      distance between fluid particles and the gate (its upstream face and underside) in
+      each snapshot before the passage, in dp.
+slump (cases/slump2d_viscous.toml): the front at 1 s and 2 s against Huppert (1982),
+      x_N = 1.411 (g A^3 t / (3 nu))^(1/5).
+hydro (cases/hydrostatic2d.toml): the mean height of the lowest fluid layer (the gap; a
+      wall at its surface gives 0.5 dp) and its pressure error against rho g (H - z).
+Every run's wall time and particle-steps per second (summary.json) go beside its accuracy.
+Writes DIR/boundaries_table.md, DIR/boundaries.csv and DIR/boundaries.png.
+"""
+import argparse
+import glob
+import json
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from read_snapshot import load  # noqa: E402
+
+try:
+    import tomllib
+except ImportError:
+    import tomli as tomllib
+
+
+def pairs(items):
+    return [tuple(s.split("=", 1)) for s in items or []]
+
+
+def summary(run):
+    return json.load(open(os.path.join(run, "summary.json")))
+
+
+def scene(run):
+    return tomllib.load(open(os.path.join(run, "scene.toml"), "rb"))
+
+
+def series(path):
+    a = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return a[:, 0], a[:, 1]
+
+
+def gate(run):
+    sc = scene(run)
+    dp = sc["run"]["dp"]
+    v = sc["body"][0]["motion"][0]["velocity"][2]
+    gx0, gx1 = sc["wall"][1]["min"][0], sc["wall"][1]["max"][0]
+    t, x = series(os.path.join(run, "probes", "front.csv"))
+    start = sc["probe"][0]["start"][0]
+    passed = np.nonzero(x > start + 0.5 * dp)[0]
+    t_probe = float(t[passed[0]]) if passed.size else float("nan")
+    t_pass = float("nan")
+    gaps = []
+    inside = 0  # fluid particles inside the gate plate, most in any snapshot (the mDBC defect of PHYSICS.md 11)
+    for path in sorted(glob.glob(os.path.join(run, "snapshots", "snap_*.h5"))):
+        s = load(path)
+        p = s["position"][s["code"] == 0]
+        zb = v * s["time"]
+        inside = max(inside, int(((p[:, 0] > gx0) & (p[:, 0] < gx1) & (p[:, 2] > zb)).sum()))
+    for path in sorted(glob.glob(os.path.join(run, "snapshots", "snap_*.h5"))):
+        s = load(path)
+        f = s["code"] == 0
+        p = s["position"][f]
+        if (p[:, 0] > gx1).any():
+            t_pass = float(s["time"])
+            break
+        if not (s["time"] > 0):
+            continue
+        zb = v * s["time"]  # the gate's lower edge
+        # distance to the gate's box [gx0, gx1] x [zb, inf)
+        dx = np.maximum(np.maximum(gx0 - p[:, 0], p[:, 0] - gx1), 0)
+        dz = np.maximum(zb - p[:, 2], 0)
+        d = np.sqrt(dx ** 2 + dz ** 2)
+        near = p[:, 0] < gx1 + dp  # upstream side and under the gate
+        gaps.append((float(s["time"]), float(d[near].min() / dp)))
+    return dict(inside=inside, t_pass=t_pass, t_probe=t_probe, opening_dp=v * t_pass / dp, gaps=gaps, t=t, x=x)
+
+
+def huppert(t, A, nu, g=9.81):
+    return 1.411 * (g * A ** 3 * t / (3 * nu)) ** 0.2
+
+
+def slump(run):
+    sc = scene(run)
+    f = sc["fluid"][0]
+    A = (f["max"][0] - f["min"][0]) * (f["max"][2] - f["min"][2])
+    m = sc["material"][0]
+    nu = m["viscosity"] / m["density"]
+    t, x = series(os.path.join(run, "probes", "front.csv"))
+    out = dict(t=t, x=x, A=A, nu=nu)
+    for tt in (1.0, 2.0):
+        k = np.argmin(np.abs(t - tt))
+        out[tt] = (float(x[k]), huppert(tt, A, nu)) if abs(t[k] - tt) < 0.02 else (float("nan"), huppert(tt, A, nu))
+    return out
+
+
+def hydro(run):
+    sc = scene(run)
+    dp = sc["run"]["dp"]
+    s = load(sorted(glob.glob(os.path.join(run, "snapshots", "snap_*.h5")))[-1])
+    f = s["code"] == 0
+    p, pr = s["position"][f], s["pressure"][f]
+    H = p[:, 2].max() + 0.5 * dp
+    L = sc["wall"][0]["max"][0]
+    h = dp * np.sqrt(2) * sc.get("physics", {}).get("coefh", 1.0)
+    low = (p[:, 2] < p[:, 2].min() + 0.5 * dp) & (p[:, 0] > 2 * h) & (p[:, 0] < L - 2 * h)
+    err = np.abs(pr[low] - 1000 * 9.81 * (H - p[low, 2])).max() / (1000 * 9.81 * H)
+    return dict(gap_dp=float(p[low, 2].mean() / dp), p_err=float(err))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--gate", nargs="*")
+    ap.add_argument("--slump", nargs="*")
+    ap.add_argument("--hydro", nargs="*")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    rows = ["| case | module | result | wall s | particle-steps/s | device |", "|---|---|---|---|---|---|"]
+    csv = ["case,module,quantity,value,reference,wall_seconds,particle_steps_per_second,device"]
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    for mod, run in pairs(a.gate):
+        g, sm = gate(run), summary(run)
+        gaps = ", ".join(f"{gp:.2f} dp at {t:.2f} s" for t, gp in g["gaps"][:: max(1, len(g["gaps"]) // 4)])
+        rows.append(f"| gate (first passage) | {mod} | first particle {g['t_pass']:.3f} s (opening {g['opening_dp']:.2f} dp), "
+                    f"front probe {g['t_probe']:.4f} s; fluid particles inside the plate: {g['inside']}; "
+                    f"closest fluid to the gate: {gaps} | {sm['wall_seconds']:.1f} | {sm['particle_steps_per_second']:.3g} | {sm['device']} |")
+        csv.append(f"gate,{mod},first_passage_s,{g['t_pass']:.5f},,{sm['wall_seconds']:.2f},{sm['particle_steps_per_second']:.4g},{sm['device']}")
+        ax[0].plot(g["t"], g["x"], label=mod)
+    for mod, run in pairs(a.slump):
+        s, sm = slump(run), summary(run)
+        (x1, h1), (x2, h2) = s[1.0], s[2.0]
+        rows.append(f"| slump (Huppert) | {mod} | front {x1:.3f} m at 1 s ({100 * (x1 / h1 - 1):+.1f} %), {x2:.3f} m at 2 s "
+                    f"({100 * (x2 / h2 - 1):+.1f} %); Huppert {h1:.3f}, {h2:.3f} m | {sm['wall_seconds']:.1f} | "
+                    f"{sm['particle_steps_per_second']:.3g} | {sm['device']} |")
+        for tt, (x, hx) in ((1.0, s[1.0]), (2.0, s[2.0])):
+            csv.append(f"slump,{mod},front_m_at_{tt:g}s,{x:.5f},{hx:.5f},{sm['wall_seconds']:.2f},{sm['particle_steps_per_second']:.4g},{sm['device']}")
+        ax[1].plot(s["t"], s["x"], label=mod)
+        tt = np.linspace(0.2, s["t"].max(), 50)
+        ax[1].plot(tt, huppert(tt, s["A"], s["nu"]), "k--", lw=1)
+    for mod, run in pairs(a.hydro):
+        hy, sm = hydro(run), summary(run)
+        rows.append(f"| hydrostatic 2D | {mod} | lowest layer {hy['gap_dp']:.3f} dp above the bed, its pressure within "
+                    f"{100 * hy['p_err']:.2f} % of rho g H | {sm['wall_seconds']:.1f} | {sm['particle_steps_per_second']:.3g} | {sm['device']} |")
+        csv.append(f"hydrostatic,{mod},gap_dp,{hy['gap_dp']:.4f},0.5,{sm['wall_seconds']:.2f},{sm['particle_steps_per_second']:.4g},{sm['device']}")
+    ax[0].set_xlabel("t (s)"); ax[0].set_ylabel("front x (m)"); ax[0].set_title("gate: front downstream of the gate")
+    ax[1].set_xlabel("t (s)"); ax[1].set_ylabel("front x (m)"); ax[1].set_title("viscous slump (dashed: Huppert 1982)")
+    for x in ax:
+        x.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "boundaries.png"), dpi=120)
+    open(os.path.join(a.out, "boundaries_table.md"), "w").write("\n".join(rows) + "\n")
+    open(os.path.join(a.out, "boundaries.csv"), "w").write("\n".join(csv) + "\n")
+    print("\n".join(rows))
+
+
+if __name__ == "__main__":
+    main()
