@@ -47,6 +47,11 @@ add_test(NAME cli.rheology_fit_bad_file_exits_2
   COMMAND sh -c "$0 rheology fit ${CMAKE_CURRENT_SOURCE_DIR}/scene/bad/negative_dp.toml --law bingham; test $? -eq 2"
           $<TARGET_FILE:breach>)
 set_tests_properties(cli.rheology_fit_bad_file_exits_2 PROPERTIES LABELS unit)
+# breach bench: one benchmark, two timed steps; the row and the CSV appear.
+add_test(NAME cli.bench_writes_table_and_csv
+  COMMAND sh -c "$0 bench --backend cpu --only dsph_107k --steps 2 --warmup 0 --csv \"$1\" && grep -q '^dsph_107k,[0-9]*,2,' \"$1\""
+          $<TARGET_FILE:breach> ${CMAKE_CURRENT_BINARY_DIR}/bench_test.csv)
+set_tests_properties(cli.bench_writes_table_and_csv PROPERTIES LABELS unit ENVIRONMENT "BREACH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 # kill -9 a run part-way, resume it, and compare with an uninterrupted run (issue 4).
 add_test(NAME cli.kill_and_resume_is_bitwise
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_and_resume.sh $<TARGET_FILE:breach> ${PROJECT_SOURCE_DIR}

@@ -4,6 +4,7 @@
 //   breach check SCENE [--set K=V]...
 //   breach normals SCENE [--out DIR] [--set K=V]...   (boundaries/normals/README.md)
 //   breach rheology fit|curve ...   (core/app/rheology_command.h)
+//   breach bench [--backend ...] [--steps N] [--only a,b] [--csv FILE] [--list]   (bench_command.h)
 //   breach --version
 // Exit codes: 0 success, 1 run failure (numerical blow-up, I/O), 2 bad input (scene error).
 #include <CLI/CLI.hpp>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "boundaries/normals/normals.h"
+#include "core/app/bench_command.h"
 #include "core/app/rheology_command.h"
 #include "core/io/output.h"
 #include "core/scene/geometry.h"
@@ -149,11 +151,13 @@ int main(int argc, char** argv) {
   normals->add_option("--out", out, "Output directory (default runs/<scene name>): normals.h5 + normals.xdmf");
   normals->add_option("--set", sets, "Override a scene key (repeatable)");
 
-  int rheology_exit = 0;
+  int rheology_exit = 0, bench_exit = 0;
   breach::add_rheology_commands(app, rheology_exit);
+  breach::add_bench_command(app, bench_exit);
 
   CLI11_PARSE(app, argc, argv);
   if (app.got_subcommand("rheology")) return rheology_exit;
+  if (app.got_subcommand("bench")) return bench_exit;
   try {
     if (*run) return cmd_run(scene, sets, out, backend, resume);
     if (*check) return cmd_check(scene, sets);
