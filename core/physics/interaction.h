@@ -80,6 +80,7 @@ struct ForcePass {
   Kernel kernel;
   const Real4* pos;
   const Real4* vel_rho;
+  const real* press;     // EOS pressure per particle (PressurePass), so no pair evaluates the EOS
   const SymTensor* sps;  // laminar_sps: SPS stress; non-Newtonian constitutive (SPH route): 2 mu D / rho^2
   const real* nu_i;      // non-Newtonian SPH route: apparent kinematic viscosity per particle
   Real4* ace_drho;       // out: acceleration without gravity (xyz), drho/dt (w)
@@ -100,7 +101,7 @@ struct ForcePass {
     const Real4 vi4 = vel_rho[i];
     const Vec3 vi = xyz(vi4);
     const real rho_i = vi4.w;
-    const real p_i = p.eos.pressure(rho_i);
+    const real p_i = press[i];
     real tensile_i = 0;
     if constexpr (Kernel::has_tensile_correction)
       tensile_i = (p_i > 0 ? p.tensile_coef_pos : p.tensile_coef_neg) * fabsf(p_i) / (rho_i * rho_i);
@@ -140,7 +141,7 @@ struct ForcePass {
       drho += m_j * dot(vij, gw) * (rho_i / rho_j);
       const Vec3 acc_before = acc;
 
-      const real p_j = p.eos.pressure(rho_j);
+      const real p_j = press[j];
       real pterm = (p_i + p_j) / (rho_i * rho_j);
       if constexpr (Kernel::has_tensile_correction) {
         const real tensile_j =
@@ -229,6 +230,15 @@ struct ForcePass {
     if constexpr (Visc == ViscosityKind::non_newtonian)
       if (p.fda) nu_pair_max[i] = nu_pair;
   }
+};
+
+// The Tait pressure of every particle, once per force pass (a powf per particle instead of
+// one per pair).
+struct PressurePass {
+  TaitEos eos;
+  const Real4* vel_rho;
+  real* press;
+  BREACH_HD void operator()(int i) const { press[i] = eos.pressure(vel_rho[i].w); }
 };
 
 // Non-Newtonian, SPH route (PHYSICS.md 3.3): the velocity gradient

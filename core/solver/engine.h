@@ -136,6 +136,7 @@ class Engine final : public EngineBase {
     vel_rho_.upload(vr);
     id_.upload(id);
     ace_drho_.resize(n_);
+    press_.resize(n_);
     visc_dt_.resize(n_);
     acc2_.resize(n_);
     vel2_.resize(n_);
@@ -190,7 +191,7 @@ class Engine final : public EngineBase {
   std::string device_name() const override { return Exec::device_name(); }
 
   std::size_t bytes_per_particle() const override {
-    std::size_t b = pos_.bytes() + vel_rho_.bytes() + id_.bytes() + ace_drho_.bytes() + visc_dt_.bytes() +
+    std::size_t b = pos_.bytes() + vel_rho_.bytes() + id_.bytes() + ace_drho_.bytes() + press_.bytes() + visc_dt_.bytes() +
                     acc2_.bytes() + vel2_.bytes() + rho_dev_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
@@ -444,7 +445,8 @@ class Engine final : public EngineBase {
       if (e.s_.shear_rate == ShearRateKind::sph)
         passes::StrainRateLauncher<Exec, Kernel>::run(e, k);
     }
-    ForcePass<Kernel, V, D> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.sps_.data(),
+    Exec::for_each(e.n_, PressurePass{e.eos_(), e.vel_rho_.data(), e.press_.data()});
+    ForcePass<Kernel, V, D> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.press_.data(), e.sps_.data(),
                               e.nu_.data(), e.ace_drho_.data(), e.visc_dt_.data(), e.nu_.data(),
                               e.body_force_.data()};
     Exec::for_each_dynamic(e.n_, f);
@@ -556,7 +558,7 @@ class Engine final : public EngineBase {
   ForceFn force_ = nullptr;
   std::unique_ptr<BoundaryModule> boundary_;
   Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_, ghost_, body_force_;
-  Buffer<Exec, real> visc_dt_, acc2_, vel2_, rho_dev_, nu_, rate_;
+  Buffer<Exec, real> press_, visc_dt_, acc2_, vel2_, rho_dev_, nu_, rate_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_;
   Buffer<Exec, std::int32_t> flags_;
   Buffer<Exec, SymTensor> sps_;

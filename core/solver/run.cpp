@@ -23,7 +23,7 @@ namespace {
 
 // Bytes per particle of the engine's fields for a setup (mirrors Engine's buffers).
 std::size_t estimate_bytes_per_particle(const SolverSetup& s) {
-  std::size_t b = 16 /*pos*/ + 16 /*vel_rho*/ + 4 /*id*/ + 16 /*ace_drho*/ + 4 * 4 /*dt and watchdog terms*/ +
+  std::size_t b = 16 /*pos*/ + 16 /*vel_rho*/ + 4 /*id*/ + 16 /*ace_drho*/ + 4 /*pressure*/ + 4 * 4 /*dt and watchdog terms*/ +
                   4 * 2 /*keys, order*/ + 16 + 4 /*permutation scratch*/ + 4 /*flags*/;
   b += s.integrator == IntegratorKind::verlet ? 16 : 32;
   if (s.viscosity == ViscosityKind::laminar_sps) b += 24;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+
+#include <unistd.h>
 #include <functional>
 #include <string>
 #include <vector>
@@ -28,7 +30,8 @@ inline std::string case_path(const std::string& name) { return source_dir() + "/
 inline std::string temp_dir(const std::string& tag) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   auto d = std::filesystem::temp_directory_path() /
-           ("breach_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + tag);
+           ("breach_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + tag + "_" +
+            std::to_string(::getpid()));  // the pid: two builds' suites may run at once
   std::filesystem::remove_all(d);
   return d.string();
 }
