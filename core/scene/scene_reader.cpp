@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -288,13 +289,23 @@ class Reader {
     return *opt_number(tb, k, r, unit);
   }
 
-  std::optional<long> opt_integer(const Tbl& tb, const char* k, long min) const {
+  // `max`: the largest value the field's type holds (an int field must not wrap around).
+  std::optional<long> opt_integer(const Tbl& tb, const char* k, long min,
+                                  long max = std::numeric_limits<long>::max()) const {
     const toml::node* n = tb.get(k);
     if (!n) return std::nullopt;
     auto i = n->as_integer();
     if (!i || i->get() < min)
       fail(n, tb.key(k), fmt::format("expected an integer >= {}, got {}", min, repr(*n)));
+    if (i->get() > max)
+      fail(n, tb.key(k),
+           fmt::format("expected an integer >= {} and <= {}, got {}", min, max, repr(*n)));
     return static_cast<long>(i->get());
+  }
+  std::optional<int> opt_int(const Tbl& tb, const char* k, int min) const {
+    const auto v = opt_integer(tb, k, min, std::numeric_limits<int>::max());
+    if (!v) return std::nullopt;
+    return static_cast<int>(*v);
   }
 
   std::optional<std::string> opt_string(const Tbl& tb, const char* k) const {
@@ -480,7 +491,7 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
   static const Choices<IntegratorKind> ints{{"verlet", IntegratorKind::verlet},
                                             {"symplectic", IntegratorKind::symplectic}};
   ph.integrator = opt_choice(p, "integrator", ints).value_or(ph.integrator);
-  ph.verlet_steps = static_cast<int>(opt_integer(p, "verlet_steps", 1).value_or(ph.verlet_steps));
+  ph.verlet_steps = opt_int(p, "verlet_steps", 1).value_or(ph.verlet_steps);
 
   if (const toml::node* n = p.get("cfl")) {
     const double v = number_of(*n, p.key("cfl"), Range::any, "");
@@ -527,6 +538,9 @@ Shape Reader::read_shape(const Tbl& tb, const Names& common, const Names& box_on
                          s.max[i], s.min[i]));
   } else {
     const std::string f = req_string(tb, "file", " (shape = 'mesh')");
+    // The operating system would read the name only up to a NUL (TOML allows "\u0000").
+    if (f.find('\0') != std::string::npos)
+      fail(tb.get("file"), tb.key("file"), "expected a file name without NUL characters");
     fs::path p(f);
     if (p.is_relative()) p = directory_ / p;
     p = fs::absolute(p).lexically_normal();
@@ -652,7 +666,7 @@ Scene Reader::convert(toml::table& doc) {
   for (const Tbl& w : tables(root, "wall")) {
     WallBlock wb;
     wb.shape = read_shape(w, {"layers", "side", "body"}, {"open_faces"});
-    wb.layers = static_cast<int>(opt_integer(w, "layers", 1).value_or(2));
+    wb.layers = opt_int(w, "layers", 1).value_or(2);
     wb.side = opt_choice(w, "side", sides).value_or("outside");
     wb.open_faces = opt_string_list(w, "open_faces", {"-x", "+x", "-y", "+y", "-z", "+z"});
     wb.body = opt_string(w, "body").value_or("");

@@ -481,6 +481,10 @@ const BadCase kBadCases[] = {
      "(it becomes a file name), got 'gauge 1'"},
     {"layers_not_integer.toml", {}, nullptr, 18, "wall[0].layers",
      "expected an integer >= 1, got 2.5"},
+    {"mesh_file_with_nul.toml", {}, nullptr, 18, "wall[0].file",
+     "expected a file name without NUL characters"},
+    {"verlet_steps_too_large.toml", {}, nullptr, 14, "physics.verlet_steps",
+     "expected an integer >= 1 and <= 2147483647, got 4294967296"},
 };
 
 TEST(SceneReader, MalformedScenes) {
@@ -591,6 +595,33 @@ TEST(SceneReader, OverrideErrors) {
     EXPECT_EQ(e.key(), c.key) << msg;
     EXPECT_EQ(msg.rfind("--set: ", 0), 0u) << msg;
     EXPECT_NE(msg.find(c.fragment), std::string::npos) << msg;
+  }
+}
+
+// Integer keys stored in an int (layers, verlet_steps) take up to INT_MAX; one more used to
+// wrap around silently (verlet_steps = 2^32 became 0).
+TEST(SceneReader, IntKeysDoNotWrapAround) {
+  const std::vector<std::string> wall{"wall.0.min=[0,0,0]", "wall.0.max=[1,0,1]"};
+  auto with = [&](std::vector<std::string> sets, const std::string& more) {
+    sets.push_back(more);
+    return sets;
+  };
+  const Scene s = read_scene_string(
+      kMinimal2D, "tank2d.toml",
+      with(with(wall, "wall.0.layers=2147483647"), "physics.verlet_steps=2147483647"));
+  EXPECT_EQ(s.walls[0].layers, 2147483647);
+  EXPECT_EQ(s.physics.verlet_steps, 2147483647);
+  for (const std::string key : {"wall[0].layers", "physics.verlet_steps"}) {
+    SCOPED_TRACE(key);
+    const std::string set = key == "wall[0].layers" ? "wall.0.layers=2147483648"
+                                                    : "physics.verlet_steps=2147483648";
+    const SceneError e =
+        expect_error([&] { read_scene_string(kMinimal2D, "tank2d.toml", with(wall, set)); });
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected an integer >= 1 and <= 2147483647, got "
+                                         "2147483648"),
+              std::string::npos)
+        << e.what();
   }
 }
 
