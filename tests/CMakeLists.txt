@@ -52,6 +52,16 @@ add_test(NAME cli.kill_and_resume_is_bitwise
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_and_resume.sh $<TARGET_FILE:breach> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/kill_and_resume)
 set_tests_properties(cli.kill_and_resume_is_bitwise PROPERTIES LABELS "unit;stability")
+# The scene reader's fuzz target (tests/fuzz/) without libFuzzer: every seed and every saved
+# finding replayed once, so the harness builds everywhere and fixed findings stay fixed.
+add_executable(breach_fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_scene_reader.cpp)
+target_compile_definitions(breach_fuzz_replay PRIVATE BREACH_FUZZ_REPLAY_MAIN)
+target_link_libraries(breach_fuzz_replay PRIVATE breach_core)
+target_compile_options(breach_fuzz_replay PRIVATE ${BREACH_WARNINGS})
+add_test(NAME fuzz.replay_scene_reader_corpus
+  COMMAND breach_fuzz_replay ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_SOURCE_DIR}/scene/bad
+          ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
+set_tests_properties(fuzz.replay_scene_reader_corpus PROPERTIES LABELS unit)
 # A one-step smoke run of every scene in cases/ (STYLE.md 15c).
 file(GLOB BREACH_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
 foreach(case ${BREACH_CASES})

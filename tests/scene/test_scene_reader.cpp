@@ -625,6 +625,47 @@ TEST(SceneReader, IntKeysDoNotWrapAround) {
   }
 }
 
+// toml++ 3.3.0 reaches __builtin_unreachable() when it asks whether a code point in
+// U+00A1..U+0499 or U+FB26..U+FEFE is whitespace (found by tests/fuzz; upstream issues
+// marzer/tomlplusplus#190 and #295). The library Breach links answers "no"; this pins that
+// down for every such code point, where the parser asks: after a value, and at the top level.
+// Inside strings they are ordinary characters.
+TEST(SceneReader, NonAsciiWhereWhitespaceMayBeIsASyntaxError) {
+  auto utf8 = [](char32_t c) {
+    std::string s;
+    if (c < 0x800) {
+      s += static_cast<char>(0xC0 | (c >> 6));
+    } else {
+      s += static_cast<char>(0xE0 | (c >> 12));
+      s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    }
+    s += static_cast<char>(0x80 | (c & 0x3F));
+    return s;
+  };
+  int checked = 0;
+  for (const auto& [lo, hi] : {std::pair<char32_t, char32_t>{0xA1, 0x499}, {0xFB26, 0xFEFE}}) {
+    for (char32_t c = lo; c <= hi; ++c) {
+      const std::string u = utf8(c);
+      for (const std::string& text :
+           {std::string(kMinimal2D) + "gamma = 7 " + u + "\n", u + std::string(kMinimal2D)}) {
+        try {
+          read_scene_string(text, "tank2d.toml");
+          ADD_FAILURE() << "U+" << std::hex << unsigned(c) << " accepted";
+        } catch (const SceneError& e) {
+          if (std::string(e.what()).find("TOML syntax error") == std::string::npos)
+            ADD_FAILURE() << "U+" << std::hex << unsigned(c) << ": " << e.what();
+        }
+        ++checked;
+      }
+    }
+    const Scene s = read_scene_string(
+        std::string("description = \"\"\"\\\n") + utf8(lo) + utf8(hi) + "\"\"\"\n" + kMinimal2D,
+        "tank2d.toml");
+    EXPECT_EQ(s.description, utf8(lo) + utf8(hi));
+  }
+  EXPECT_EQ(checked, 2 * ((0x499 - 0xA1 + 1) + (0xFEFE - 0xFB26 + 1)));
+}
+
 // ---------------------------------------------------------------------------------------
 // The effective scene
 // ---------------------------------------------------------------------------------------
