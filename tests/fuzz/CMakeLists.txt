@@ -1,7 +1,6 @@
 # libFuzzer target on the scene reader (BREACH_FUZZ=ON, clang only; tests/README.md).
-# Built from the reader's own sources so that the reader, toml++ (header-only here: the
-# Debian package's shared library would carry no coverage instrumentation) and fmt are all
-# instrumented; the rest of Breach is not needed.
+# Built from the reader's own sources so that the reader, toml++ (header-only here:
+# toml_config.h) and fmt are all instrumented; the rest of Breach is not needed.
 include(CheckCXXSourceCompiles)
 set(BREACH_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
     -fno-omit-frame-pointer)
@@ -28,9 +27,10 @@ add_executable(fuzz_scene_reader
   ${PROJECT_SOURCE_DIR}/core/scene/scene_reader.cpp
   ${PROJECT_SOURCE_DIR}/core/scene/names.cpp)
 target_include_directories(fuzz_scene_reader PRIVATE ${PROJECT_SOURCE_DIR} ${BREACH_TOML_INCLUDE})
-target_compile_definitions(fuzz_scene_reader PRIVATE TOML_HEADER_ONLY=1
-  BREACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(fuzz_scene_reader PRIVATE BREACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fuzz_scene_reader PRIVATE fmt::fmt-header-only)
+# toml_config.h says why NDEBUG is undefined and what replaces it.
 target_compile_options(fuzz_scene_reader PRIVATE
-  ${BREACH_WARNINGS} ${BREACH_FUZZ_FLAGS} ${BREACH_FUZZ_IGNORE})
+  ${BREACH_WARNINGS} ${BREACH_FUZZ_FLAGS} ${BREACH_FUZZ_IGNORE}
+  -UNDEBUG -include ${CMAKE_CURRENT_SOURCE_DIR}/toml_config.h)
 target_link_options(fuzz_scene_reader PRIVATE ${BREACH_FUZZ_FLAGS})

@@ -1,5 +1,5 @@
 // Breach: libFuzzer target on the scene reader (core/scene/scene_reader.h). tests/README.md
-// has the build and run commands, tests/fuzz/RESULTS.md the last run.
+// has the build and run commands; validation/results/fuzz-2026-12-13/README.md a run.
 //
 // Input: the bytes of a scene file, optionally followed by a line "#--set" and then one
 // --set override per line (the marker is a TOML comment, so seeds stay valid scenes).
