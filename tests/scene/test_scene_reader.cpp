@@ -626,10 +626,10 @@ TEST(SceneReader, IntKeysDoNotWrapAround) {
 }
 
 // toml++ 3.3.0 reaches __builtin_unreachable() when it asks whether a code point in
-// U+00A1..U+0499 or U+FB26..U+FEFE is whitespace (found by tests/fuzz; upstream issues
-// marzer/tomlplusplus#190 and #295). The library Breach links answers "no"; this pins that
-// down for every such code point, where the parser asks: after a value, and at the top level.
-// Inside strings they are ordinary characters.
+// U+00A1..U+0499, U+2C5E..U+2FFF, U+3001..U+3057 or U+FB26..U+FEFE is whitespace (found by
+// tests/fuzz; upstream issues marzer/tomlplusplus#190 and #295). The library Breach links
+// answers "no"; this pins that down for every such code point, where the parser asks: after
+// a value, and at the top level. Inside strings they are ordinary characters.
 TEST(SceneReader, NonAsciiWhereWhitespaceMayBeIsASyntaxError) {
   auto utf8 = [](char32_t c) {
     std::string s;
@@ -643,7 +643,9 @@ TEST(SceneReader, NonAsciiWhereWhitespaceMayBeIsASyntaxError) {
     return s;
   };
   int checked = 0;
-  for (const auto& [lo, hi] : {std::pair<char32_t, char32_t>{0xA1, 0x499}, {0xFB26, 0xFEFE}}) {
+  const std::pair<char32_t, char32_t> ranges[] = {
+      {0xA1, 0x499}, {0x2C5E, 0x2FFF}, {0x3001, 0x3057}, {0xFB26, 0xFEFE}};
+  for (const auto& [lo, hi] : ranges) {
     for (char32_t c = lo; c <= hi; ++c) {
       const std::string u = utf8(c);
       for (const std::string& text :
@@ -663,7 +665,7 @@ TEST(SceneReader, NonAsciiWhereWhitespaceMayBeIsASyntaxError) {
         "tank2d.toml");
     EXPECT_EQ(s.description, utf8(lo) + utf8(hi));
   }
-  EXPECT_EQ(checked, 2 * ((0x499 - 0xA1 + 1) + (0xFEFE - 0xFB26 + 1)));
+  EXPECT_EQ(checked, 2 * 3019);
 }
 
 // ---------------------------------------------------------------------------------------
