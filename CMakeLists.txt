@@ -63,9 +63,19 @@ if(BREACH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
 endif()
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for the CPU build (tests/README.md has the
+# commands). UBSan stops at the first report (no recovery) so that a test fails on it;
+# float-cast-overflow (not in GCC's -fsanitize=undefined) is UB too and is added.
 if(BREACH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  if(BREACH_HAVE_CUDA)
+    message(FATAL_ERROR "BREACH_SANITIZE=ON is for the CPU build: configure with -DBREACH_CUDA=OFF")
+  endif()
+  set(BREACH_SANITIZE_FLAGS -fsanitize=address,undefined,float-cast-overflow
+      -fno-sanitize-recover=all)
+  # -O1 -g1 (line tables) after the build type's flags, which they override: reports keep
+  # file:line, and the CGAL sources compile in half the time of -O2 -g under the sanitizers.
+  add_compile_options(${BREACH_SANITIZE_FLAGS} -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(${BREACH_SANITIZE_FLAGS})
 endif()
 
 set(BREACH_WARNINGS -Wall -Wextra -Wno-unknown-pragmas)

@@ -30,7 +30,11 @@ breach_test_exe(breach_gpu_tests gpu
 
 # Command-line tests: the executable itself, as a user calls it.
 add_test(NAME cli.version COMMAND breach --version)
-set_tests_properties(cli.version PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Breach [0-9]")
+# A pass expression overrides the exit code: a sanitizer report (BREACH_SANITIZE) must still
+# fail these tests.
+set(BREACH_SANITIZER_REPORT "AddressSanitizer|LeakSanitizer|runtime error:")
+set_tests_properties(cli.version PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Breach [0-9]"
+  FAIL_REGULAR_EXPRESSION "${BREACH_SANITIZER_REPORT}")
 
 # A bad scene: exit code 2, a message naming file, line and key, and no output directory.
 add_test(NAME cli.bad_scene_exits_2_and_writes_nothing
@@ -42,7 +46,8 @@ add_test(NAME cli.rheology_fit_recovers_herschel_bulkley
   COMMAND breach rheology fit ${PROJECT_SOURCE_DIR}/rheology/data/carbopol_hb_generated_flow_curve.csv
           --law herschel-bulkley)
 set_tests_properties(cli.rheology_fit_recovers_herschel_bulkley PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "tau_y *= 57\\.1[12][0-9]*.*K *= 15\\.3[45][0-9]*.*n *= 0\\.420")
+  PASS_REGULAR_EXPRESSION "tau_y *= 57\\.1[12][0-9]*.*K *= 15\\.3[45][0-9]*.*n *= 0\\.420"
+  FAIL_REGULAR_EXPRESSION "${BREACH_SANITIZER_REPORT}")
 add_test(NAME cli.rheology_fit_bad_file_exits_2
   COMMAND sh -c "$0 rheology fit ${CMAKE_CURRENT_SOURCE_DIR}/scene/bad/negative_dp.toml --law bingham; test $? -eq 2"
           $<TARGET_FILE:breach>)
