@@ -485,6 +485,10 @@ const BadCase kBadCases[] = {
      "(it becomes a file name), got 'gauge 1'"},
     {"layers_not_integer.toml", {}, nullptr, 18, "wall[0].layers",
      "expected an integer >= 1, got 2.5"},
+    {"mesh_file_with_nul.toml", {}, nullptr, 18, "wall[0].file",
+     "expected a file name without NUL characters"},
+    {"verlet_steps_too_large.toml", {}, nullptr, 14, "physics.verlet_steps",
+     "expected an integer >= 1 and <= 2147483647, got 4294967296"},
 };
 
 TEST(SceneReader, MalformedScenes) {
@@ -596,6 +600,76 @@ TEST(SceneReader, OverrideErrors) {
     EXPECT_EQ(msg.rfind("--set: ", 0), 0u) << msg;
     EXPECT_NE(msg.find(c.fragment), std::string::npos) << msg;
   }
+}
+
+// Integer keys stored in an int (layers, verlet_steps) take up to INT_MAX; one more used to
+// wrap around silently (verlet_steps = 2^32 became 0).
+TEST(SceneReader, IntKeysDoNotWrapAround) {
+  const std::vector<std::string> wall{"wall.0.min=[0,0,0]", "wall.0.max=[1,0,1]"};
+  auto with = [&](std::vector<std::string> sets, const std::string& more) {
+    sets.push_back(more);
+    return sets;
+  };
+  const Scene s = read_scene_string(
+      kMinimal2D, "tank2d.toml",
+      with(with(wall, "wall.0.layers=2147483647"), "physics.verlet_steps=2147483647"));
+  EXPECT_EQ(s.walls[0].layers, 2147483647);
+  EXPECT_EQ(s.physics.verlet_steps, 2147483647);
+  for (const std::string key : {"wall[0].layers", "physics.verlet_steps"}) {
+    SCOPED_TRACE(key);
+    const std::string set = key == "wall[0].layers" ? "wall.0.layers=2147483648"
+                                                    : "physics.verlet_steps=2147483648";
+    const SceneError e =
+        expect_error([&] { read_scene_string(kMinimal2D, "tank2d.toml", with(wall, set)); });
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected an integer >= 1 and <= 2147483647, got "
+                                         "2147483648"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// toml++ 3.3.0 reaches __builtin_unreachable() when it asks whether a code point in
+// U+00A1..U+0499, U+2C5E..U+2FFF, U+3001..U+3057 or U+FB26..U+FEFE is whitespace (found by
+// tests/fuzz; upstream issues marzer/tomlplusplus#190 and #295). The library Breach links
+// answers "no"; this pins that down for every such code point, where the parser asks: after
+// a value, and at the top level. Inside strings they are ordinary characters.
+TEST(SceneReader, NonAsciiWhereWhitespaceMayBeIsASyntaxError) {
+  auto utf8 = [](char32_t c) {
+    std::string s;
+    if (c < 0x800) {
+      s += static_cast<char>(0xC0 | (c >> 6));
+    } else {
+      s += static_cast<char>(0xE0 | (c >> 12));
+      s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    }
+    s += static_cast<char>(0x80 | (c & 0x3F));
+    return s;
+  };
+  int checked = 0;
+  const std::pair<char32_t, char32_t> ranges[] = {
+      {0xA1, 0x499}, {0x2C5E, 0x2FFF}, {0x3001, 0x3057}, {0xFB26, 0xFEFE}};
+  for (const auto& [lo, hi] : ranges) {
+    for (char32_t c = lo; c <= hi; ++c) {
+      const std::string u = utf8(c);
+      for (const std::string& text :
+           {std::string(kMinimal2D) + "gamma = 7 " + u + "\n", u + std::string(kMinimal2D)}) {
+        try {
+          read_scene_string(text, "tank2d.toml");
+          ADD_FAILURE() << "U+" << std::hex << unsigned(c) << " accepted";
+        } catch (const SceneError& e) {
+          if (std::string(e.what()).find("TOML syntax error") == std::string::npos)
+            ADD_FAILURE() << "U+" << std::hex << unsigned(c) << ": " << e.what();
+        }
+        ++checked;
+      }
+    }
+    const Scene s = read_scene_string(
+        std::string("description = \"\"\"\\\n") + utf8(lo) + utf8(hi) + "\"\"\"\n" + kMinimal2D,
+        "tank2d.toml");
+    EXPECT_EQ(s.description, utf8(lo) + utf8(hi));
+  }
+  EXPECT_EQ(checked, 2 * 3019);
 }
 
 // ---------------------------------------------------------------------------------------
