@@ -69,10 +69,14 @@ std::string describe(const Scene& s) {
     << p.gamma << " " << to_string(p.viscosity) << " " << p.artificial_alpha << " "
     << p.viscosity_bound_factor << " " << to_string(p.density_diffusion) << " "
     << p.density_diffusion_delta << " " << to_string(p.integrator) << " " << p.verlet_steps << " "
-    << p.cfl << " " << p.boundary << " " << int(p.initial_density) << "\n";
-  for (const auto& m : s.materials)
-    o << "material '" << m.name << "' " << m.density << " " << m.viscosity << " " << m.rheology
-      << "\n";
+    << p.cfl << " " << p.boundary << " " << int(p.initial_density) << " " << to_string(p.shear_rate) << " "
+    << to_string(p.viscous_form) << " " << p.viscous_dt_relaxation << " " << p.mdbc_slip << "\n";
+  for (const auto& m : s.materials) {
+    o << "material '" << m.name << "' " << m.density << " " << m.viscosity << " " << m.rheology << " "
+      << m.eta_max.has_value() << m.eta_max.value_or(0);
+    for (const auto& [k, x] : m.rheology_params) o << " " << k << "=" << x;
+    o << "\n";
+  }
   for (const auto& f : s.fluids) {
     o << "fluid '" << f.material << "'";
     shape(f.shape);
@@ -100,7 +104,7 @@ std::string describe(const Scene& s) {
     v(q.start);
     v(q.end);
     v(q.point);
-    o << " " << q.spacing << " " << q.threshold << "\n";
+    o << " " << q.spacing << " " << q.threshold << " '" << q.body << "' " << q.component << "\n";
   }
   return o.str();
 }
@@ -145,7 +149,12 @@ std::string broken_promise(const Scene& s) {
       if (!(sh.max[i] >= sh.min[i])) return false;
     return true;
   };
-  for (const auto& m : s.materials) add({m.density, m.viscosity});
+  for (const auto& m : s.materials) {
+    add({m.density, m.viscosity, m.eta_max.value_or(1)});
+    for (const auto& [k, x] : m.rheology_params) add({x});
+    if (m.eta_max && !(*m.eta_max > 0)) return "material eta_max > 0";
+  }
+  if (!(p.viscous_dt_relaxation > 0)) return "physics.viscous_dt_relaxation > 0";
   for (const auto& f : s.fluids) {
     if (!shape_ok(f.shape)) return "fluid shape: max >= min, y = 0 in 2D";
     bool known = false;
@@ -169,7 +178,13 @@ std::string broken_promise(const Scene& s) {
   for (const auto& q : s.probes) {
     add({q.spacing, q.threshold});
     if (!flat(q.start) || !flat(q.end) || !flat(q.point)) return "probe: y = 0 in 2D";
-    if (q.kind != ProbeKind::pressure && q.start == q.end) return "line probe: end != start";
+    const bool line = q.kind == ProbeKind::front || q.kind == ProbeKind::height;
+    if (line && q.start == q.end) return "line probe: end != start";
+    if (q.kind == ProbeKind::force) {
+      bool known = false;
+      for (const auto& b : s.bodies) known = known || b.name == q.body;
+      if (!known || q.component < 0 || q.component > 2) return "force probe: a defined body, component x|y|z";
+    }
   }
   for (double x : all)
     if (!std::isfinite(x)) return "every number finite";
