@@ -241,6 +241,31 @@ struct PressurePass {
   BREACH_HD void operator()(int i) const { press[i] = eos.pressure(vel_rho[i].w); }
 };
 
+// The SPH velocity gradient (grad v)_ab = sum_j V_j (v_j - v_i)_a d_b W_ij at particle i
+// (position xi, velocity vi), over fluid and boundary neighbours; a boundary neighbour's
+// velocity difference is doubled when `mirror` (its velocity taken as 2 v_wall - v_i).
+// Row-major: g[3 a + b] = d v_a / d x_b.
+template <class Kernel>
+BREACH_HD void velocity_gradient(const GridView& grid, const Kernel& kernel, real mass_fluid, real mass_bound,
+                                 const Real4* pos, const Real4* vel_rho, Vec3 xi, Vec3 vi, bool mirror, real g[9]) {
+  real gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
+  for_each_neighbour(grid, pos, xi, [&](int j, Vec3 r, real r2) {
+    const Real4 vj4 = vel_rho[j];
+    const bool fluid_j = is_fluid(code_of(pos[j]));
+    const real m_j = fluid_j ? mass_fluid : mass_bound;
+    const Vec3 gw = kernel.f(sqrtf(r2)) * r;
+    Vec3 vji = xyz(vj4) - vi;
+    if (!fluid_j && mirror) vji = real(2) * vji;
+    const real vol = m_j / vj4.w;
+    gxx += vol * vji.x * gw.x; gxy += vol * vji.x * gw.y; gxz += vol * vji.x * gw.z;
+    gyx += vol * vji.y * gw.x; gyy += vol * vji.y * gw.y; gyz += vol * vji.y * gw.z;
+    gzx += vol * vji.z * gw.x; gzy += vol * vji.z * gw.y; gzz += vol * vji.z * gw.z;
+  });
+  g[0] = gxx; g[1] = gxy; g[2] = gxz;
+  g[3] = gyx; g[4] = gyy; g[5] = gyz;
+  g[6] = gzx; g[7] = gzy; g[8] = gzz;
+}
+
 // Non-Newtonian, SPH route (PHYSICS.md 3.3): the velocity gradient
 //   (grad v)_ab = sum_j V_j (v_j - v_i)_a d_b W_ij,   wall neighbours at 2 v_wall - v_i,
 // its deviatoric symmetric part D, the shear rate sqrt(2 D:D), the law's viscosity mu_i and,
@@ -269,19 +294,10 @@ struct StrainRatePass {
     }
     const Real4 vi4 = vel_rho[i];
     const Vec3 vi = xyz(vi4);
-    real gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
-    for_each_neighbour(grid, pos, xyz(pi4), [&](int j, Vec3 r, real r2) {
-      const Real4 vj4 = vel_rho[j];
-      const bool fluid_j = is_fluid(code_of(pos[j]));
-      const real m_j = fluid_j ? mass_fluid : mass_bound;
-      const Vec3 gw = kernel.f(sqrtf(r2)) * r;
-      Vec3 vji = xyz(vj4) - vi;
-      if (!fluid_j && mirror) vji = real(2) * vji;
-      const real vol = m_j / vj4.w;
-      gxx += vol * vji.x * gw.x; gxy += vol * vji.x * gw.y; gxz += vol * vji.x * gw.z;
-      gyx += vol * vji.y * gw.x; gyy += vol * vji.y * gw.y; gyz += vol * vji.y * gw.z;
-      gzx += vol * vji.z * gw.x; gzy += vol * vji.z * gw.y; gzz += vol * vji.z * gw.z;
-    });
+    real gv[9];
+    velocity_gradient(grid, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi, mirror != 0, gv);
+    const real gxx = gv[0], gxy = gv[1], gxz = gv[2], gyx = gv[3], gyy = gv[4], gyz = gv[5], gzx = gv[6],
+               gzy = gv[7], gzz = gv[8];
     const real tr3 = (gxx + gyy + gzz) / real(3);
     const real dxx = gxx - tr3, dyy = gyy - tr3, dzz = gzz - tr3;
     const real dxy = real(0.5) * (gxy + gyx), dxz = real(0.5) * (gxz + gzx), dyz = real(0.5) * (gyz + gzy);
@@ -319,18 +335,11 @@ struct SpsPass {
     }
     const Real4 vi4 = vel_rho[i];
     const Vec3 vi = xyz(vi4);
-    // grad v, as sum_j V_j (v_j - v_i) (x) grad W_ij
-    real gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
-    for_each_neighbour(grid, pos, xyz(pi4), [&](int j, Vec3 r, real r2) {
-      const Real4 vj4 = vel_rho[j];
-      const real m_j = is_fluid(code_of(pos[j])) ? mass_fluid : mass_bound;
-      const Vec3 gw = kernel.f(sqrtf(r2)) * r;
-      const Vec3 vji = xyz(vj4) - vi;
-      const real vol = m_j / vj4.w;
-      gxx += vol * vji.x * gw.x; gxy += vol * vji.x * gw.y; gxz += vol * vji.x * gw.z;
-      gyx += vol * vji.y * gw.x; gyy += vol * vji.y * gw.y; gyz += vol * vji.y * gw.z;
-      gzx += vol * vji.z * gw.x; gzy += vol * vji.z * gw.y; gzz += vol * vji.z * gw.z;
-    });
+    // grad v, as sum_j V_j (v_j - v_i) (x) grad W_ij (boundary neighbours at their own velocity)
+    real gv[9];
+    velocity_gradient(grid, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi, false, gv);
+    const real gxx = gv[0], gxy = gv[1], gxz = gv[2], gyx = gv[3], gyy = gv[4], gyz = gv[5], gzx = gv[6],
+               gzy = gv[7], gzz = gv[8];
     const real sxx = gxx, syy = gyy, szz = gzz;
     const real sxy = real(0.5) * (gxy + gyx), sxz = real(0.5) * (gxz + gzx), syz = real(0.5) * (gyz + gzy);
     const real s2 = real(2) * (sxx * sxx + syy * syy + szz * szz) + real(4) * (sxy * sxy + sxz * sxz + syz * syz);
