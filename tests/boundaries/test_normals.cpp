@@ -17,6 +17,7 @@
 #include "boundaries/normals/normals.h"
 #include "core/scene/geometry.h"
 #include "core/scene/scene_reader.h"
+#include "tests/support/scene_builders.h"
 #include "tests/support/temp_dir.h"
 
 namespace breach {
@@ -30,42 +31,10 @@ std::string source_dir() {
   return e && *e ? std::string(e) : std::string(BREACH_SOURCE_DIR);
 }
 
-Scene make_scene(int dim, double dp) {
-  Scene s;
-  s.file = "test.toml";
-  s.domain.dim = dim;
-  s.domain.min = {-1, -1, -1};
-  s.domain.max = {3, 3, 3};
-  s.run.dp = dp;
-  return s;
-}
-
-Shape box(Vec3d mn, Vec3d mx) {
-  Shape s;
-  s.kind = ShapeKind::box;
-  s.min = mn;
-  s.max = mx;
-  return s;
-}
-
-Shape mesh(const std::string& file, Vec3d offset) {
-  Shape s;
-  s.kind = ShapeKind::mesh;
-  s.mesh_file = file;
-  s.mesh_offset = offset;
-  return s;
-}
-
-WallBlock wall(Shape shape, int layers, std::string side, std::vector<std::string> open = {},
-               std::string body = "") {
-  WallBlock w;
-  w.shape = shape;
-  w.layers = layers;
-  w.side = std::move(side);
-  w.open_faces = std::move(open);
-  w.body = std::move(body);
-  return w;
-}
+using testing::box;
+using testing::wall;
+Scene make_scene(int dim, double dp) { return testing::make_scene(dim, dp, -1, 3); }
+Shape mesh(const std::string& file, Vec3d offset) { return testing::mesh(file, 1.0, offset); }
 
 Vec3d plus(const Vec3d& a, const Vec3d& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 double dist(const Vec3d& a, const Vec3d& b) {

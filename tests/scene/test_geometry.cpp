@@ -13,49 +13,17 @@
 #include <vector>
 
 #include "core/scene/geometry.h"
+#include "tests/support/scene_builders.h"
 
 namespace breach {
 namespace {
 
 namespace fs = std::filesystem;
 
-Scene make_scene(int dim = 3, double dp = 0.1) {
-  Scene s;
-  s.file = "test.toml";
-  s.domain.dim = dim;
-  s.domain.min = {-1, -1, -1};
-  s.domain.max = {2, 2, 2};
-  s.run.dp = dp;
-  return s;
-}
-
-Shape box(Vec3d mn, Vec3d mx) {
-  Shape s;
-  s.kind = ShapeKind::box;
-  s.min = mn;
-  s.max = mx;
-  return s;
-}
-
-Shape mesh(const std::string& file, double scale = 1.0, Vec3d offset = {0, 0, 0}) {
-  Shape s;
-  s.kind = ShapeKind::mesh;
-  s.mesh_file = file;
-  s.mesh_scale = scale;
-  s.mesh_offset = offset;
-  return s;
-}
-
-WallBlock wall(Shape shape, int layers, std::string side, std::vector<std::string> open = {},
-               std::string body = "") {
-  WallBlock w;
-  w.shape = shape;
-  w.layers = layers;
-  w.side = std::move(side);
-  w.open_faces = std::move(open);
-  w.body = std::move(body);
-  return w;
-}
+using testing::box;
+using testing::mesh;
+using testing::wall;
+Scene make_scene(int dim = 3, double dp = 0.1) { return testing::make_scene(dim, dp); }
 
 std::vector<Vec3d> of_code(const ParticleSet& ps, bool fluid) {
   std::vector<Vec3d> out;
