@@ -105,9 +105,8 @@ struct GhostPass {
     const Vec3 xg = xyz(p4) + g;
 
     // Unknowns [f, df/dx, df/dz] in 2D, [f, df/dx, df/dy, df/dz] in 3D, for the two fields
-    // f = p, rho (right-hand-side columns 0, 1).
-    const int n = dim == 2 ? 3 : 4;
-    real a[4][4] = {}, b[4][2] = {};
+    // f = p, rho (core/physics/small_solve.h).
+    CorrectedSystem<2> sys(dim);
     Vec3 vsum{0, 0, 0};
     real psum = 0;  // Shepard numerator of the pressure carried to the node
     const Vec3 ga = gravity - a_wall;
@@ -116,36 +115,20 @@ struct GhostPass {
       const Real4 vj = vel_rho[j];
       const real rr = sqrtf(r2);
       const real w = kernel.w(rr);
-      const Vec3 gw = kernel.f(rr) * r;  // grad of W(x_g - x_j) with respect to x_g
       const real vol = mass_fluid / vj.w;
-      const real f[2] = {eos.pressure(vj.w), vj.w};
-      const real d[4] = {real(1), -r.x, -r.y, -r.z};  // 1, x_j - x_g
-      const real gr[4] = {w, gw.x, gw.y, gw.z};
-      int ri = 0;
-      for (int row = 0; row < 4; ++row) {
-        if (dim == 2 && row == 2) continue;
-        int ci = 0;
-        for (int col = 0; col < 4; ++col) {
-          if (dim == 2 && col == 2) continue;
-          a[ri][ci] += vol * gr[row] * d[col];
-          ++ci;
-        }
-        b[ri][0] += vol * gr[row] * f[0];
-        b[ri][1] += vol * gr[row] * f[1];
-        ++ri;
-      }
+      const real pj = eos.pressure(vj.w);
+      sys.add(r, w, kernel.f(rr) * r, vol, {vol * pj, vol * vj.w});  // grad W with respect to x_g
       vsum += (vol * w) * xyz(vj);
-      psum += (vol * w) * (f[0] + vj.w * dot(ga, r));
+      psum += (vol * w) * (pj + vj.w * dot(ga, r));
     });
-    const real shepard = a[0][0];
+    const real shepard = sys.shepard();
     if (shepard < real(0.1)) {  // the node sees (almost) no fluid
       plain(i, v_wall);
       return;
     }
-    real p_g = psum / shepard, rho_g = b[0][1] / shepard;  // Shepard values
+    real p_g = psum / shepard, rho_g = sys.b[0][1] / shepard;  // Shepard values
     real x[4][2] = {};
-    const real det = solve_small_rhs(a, b, n, 2, x);
-    if (fabsf(det) >= real(1e-3)) {  // first-order corrected values at x_g
+    if (fabsf(sys.solve(x)) >= real(1e-3)) {  // first-order corrected values at x_g
       p_g = x[0][0];
       rho_g = x[0][1];
     }

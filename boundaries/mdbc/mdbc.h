@@ -20,9 +20,15 @@ class ModifiedDynamicBoundary final : public BoundaryModule {
     return "English et al. (2022), Comput. Part. Mech. 9:1, doi:10.1007/s40571-021-00403-3";
   }
   BoundaryPairRule pair_rule() const override {
-    return BoundaryPairRule{false, true, o_.slip == int(MdbcSlip::density)};
+    BoundaryPairRule r{false, true, o_.slip == int(MdbcSlip::density)};
+    // no-slip-viscous: free-slip velocities for the inviscid terms, no-slip ones in the
+    // viscous velocity field for the viscous terms (mdbc_pass.h)
+    r.viscous_velocity_field = o_.slip == int(MdbcSlip::no_slip_viscous);
+    return r;
   }
-  std::size_t bytes_per_boundary_particle() const override { return 16; }  // ghost offset
+  std::size_t bytes_per_boundary_particle() const override {  // ghost offset (+ no-slip velocity)
+    return o_.slip == int(MdbcSlip::no_slip_viscous) ? 32 : 16;
+  }
   BoundaryPrepareKind prepare_kind() const override { return BoundaryPrepareKind::ghost_nodes; }
   BoundaryOptions options() const override { return o_; }
 

@@ -17,6 +17,14 @@
 //      no-slip    v_b = 2 v_wall - v_g
 //      free-slip  v_b = v_g - 2 ((v_g - v_wall) . n) n      (tangential kept, normal mirrored)
 //      density    v_b = v_wall                               (only the density is corrected)
+//      no-slip-viscous  both: the free-slip v_b for the inviscid terms (continuity, artificial
+//                 viscosity), stored in the particle's velocity, and the no-slip 2 v_wall - v_g
+//                 for the viscous terms (laminar, SPS, non-Newtonian), stored in the engine's
+//                 viscous velocity field, as the ghost module does (ghost_pass.h). Why: the
+//                 no-slip mirror in the continuity term makes a tangential velocity look like
+//                 compression at a wall; in a 3D hydrostatic tank (cases/hydrostatic3d.toml)
+//                 fluid then creeps into the vertical edges and the bed pressure drifts 5 %
+//                 low by t = 1 s, where free-slip stays within 0.3 % (validation/boundaries.md).
 // A boundary particle without a ghost (g = 0: no wetted surface) keeps its DBC state.
 #pragma once
 
@@ -27,7 +35,7 @@
 
 namespace breach {
 
-enum class MdbcSlip : int { density = 0, no_slip = 1, free_slip = 2 };
+enum class MdbcSlip : int { density = 0, no_slip = 1, free_slip = 2, no_slip_viscous = 3 };
 
 template <class Kernel>
 struct MdbcPass {
@@ -40,68 +48,55 @@ struct MdbcPass {
   const Real4* pos;
   const Real4* ghost;       // xyz: g_b = x_ghost - x_b (0 for fluid and unwetted particles)
   Real4* vel_rho;
+  Real4* viscous_velocity = nullptr;  // no-slip-viscous: the viscous terms' velocities (may be null)
 
   BREACH_HD void operator()(int i) const {
     const Real4 p4 = pos[i];
     const code_t c = code_of(p4);
     if (!is_boundary(c)) return;
+    Vec3 v_wall{0, 0, 0};
+    if (is_body(c)) v_wall = bodies.velocity[c - kBodyBase];
+    if (viscous_velocity) viscous_velocity[i] = Real4{v_wall.x, v_wall.y, v_wall.z, 0};  // unless set below
     const Real4 g4 = ghost[i];
     if (g4.x == real(0) && g4.y == real(0) && g4.z == real(0)) return;
     const Vec3 xg = Vec3{p4.x + g4.x, p4.y + g4.y, p4.z + g4.z};
-    Vec3 v_wall{0, 0, 0};
-    if (is_body(c)) v_wall = bodies.velocity[c - kBodyBase];
 
-    // Unknowns [rho, d/dx, d/dz] in 2D, [rho, d/dx, d/dy, d/dz] in 3D.
-    const int n = dim == 2 ? 3 : 4;
-    real a[4][4] = {}, b[4] = {};
+    // Unknowns [rho, d/dx, d/dz] in 2D, [rho, d/dx, d/dy, d/dz] in 3D (core/physics/small_solve.h).
+    CorrectedSystem<1> sys(dim);
     Vec3 vsum{0, 0, 0};
     for_each_neighbour_in(grid, NeighbourPart::fluid, pos, xg, [&](int j, Vec3 r, real r2) {
       // r = x_g - x_j
       const Real4 vj = vel_rho[j];
       const real rr = sqrtf(r2);
       const real w = kernel.w(rr);
-      const Vec3 gw = kernel.f(rr) * r;  // grad of W(x_g - x_j) with respect to x_g
       const real vol = mass_fluid / vj.w;
-      const real d[4] = {real(1), -r.x, -r.y, -r.z};  // 1, x_j - x_g
-      const real gr[4] = {w, gw.x, gw.y, gw.z};
-      int ri = 0;
-      for (int row = 0; row < 4; ++row) {
-        if (dim == 2 && row == 2) continue;
-        int ci = 0;
-        for (int col = 0; col < 4; ++col) {
-          if (dim == 2 && col == 2) continue;
-          a[ri][ci] += vol * gr[row] * d[col];
-          ++ci;
-        }
-        b[ri] += mass_fluid * gr[row];
-        ++ri;
-      }
+      sys.add(r, w, kernel.f(rr) * r, vol, {mass_fluid});  // grad W with respect to x_g
       vsum += (vol * w) * xyz(vj);
     });
-    const real shepard = a[0][0];
+    const real shepard = sys.shepard();
     Real4 out = vel_rho[i];
     if (shepard < real(0.1)) {  // the ghost node sees (almost) no fluid
       out = Real4{v_wall.x, v_wall.y, v_wall.z, rho0};
       vel_rho[i] = out;
       return;
     }
-    const real rho_shepard = b[0] / shepard;
-    real x[4] = {0, 0, 0, 0};
-    const real det = solve_small(a, b, n, x);
-    real rho = rho_shepard;
-    if (fabsf(det) >= real(1e-3)) {
-      const real gx = x[1], gy = dim == 2 ? real(0) : x[2], gz = dim == 2 ? x[2] : x[3];
-      rho = x[0] - (g4.x * gx + g4.y * gy + g4.z * gz);  // x_b - x_g = -g
-    }
+    real rho = sys.b[0][0] / shepard;  // the Shepard value
+    real x[4][2] = {};
+    if (fabsf(sys.solve(x)) >= real(1e-3))
+      rho = x[0][0] - dot(Vec3{g4.x, g4.y, g4.z}, sys.gradient(x, 0));  // x_b - x_g = -g
     out.w = rmax(rho, rho0);
     const Vec3 vg = (real(1) / shepard) * vsum;
     Vec3 vb = v_wall;
     if (slip == int(MdbcSlip::no_slip)) {
       vb = real(2) * v_wall - vg;
-    } else if (slip == int(MdbcSlip::free_slip)) {
+    } else if (slip == int(MdbcSlip::free_slip) || slip == int(MdbcSlip::no_slip_viscous)) {
       const real gl = sqrtf(g4.x * g4.x + g4.y * g4.y + g4.z * g4.z);
       const Vec3 nrm = (real(1) / gl) * Vec3{g4.x, g4.y, g4.z};
       vb = vg - (real(2) * dot(vg - v_wall, nrm)) * nrm;
+      if (slip == int(MdbcSlip::no_slip_viscous) && viscous_velocity) {
+        const Vec3 v_ns = real(2) * v_wall - vg;
+        viscous_velocity[i] = Real4{v_ns.x, v_ns.y, v_ns.z, 0};
+      }
     }
     out.x = vb.x;
     out.y = vb.y;

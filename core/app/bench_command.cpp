@@ -7,6 +7,10 @@
 //                             gate3d_carbopol.toml, Herschel-Bulkley, SPH shear rate, Morris,
 //                             Symplectic) at dp 0.0045 m with mDBC walls
 //   scaling_<N>               the DualSPHysics case at dp chosen for N = 0.1 M .. 10 M particles
+//   effect_<name>             the cost of each effect: dsph_107k with one option changed
+//                             (effect_base is dsph_107k itself, effect_base_again measures it
+//                             twice in one run, so the table shows the timing noise)
+// `--only scaling` and `--only effects` pick a whole group; neither is in the default set.
 #include "core/app/bench_command.h"
 
 #include <fmt/core.h>
@@ -40,6 +44,33 @@ std::vector<Bench> benches() {
       {"dsph_1m_mdbc", "dambreak3d_dsph.toml", {"run.dp=0.0047", "physics.boundary=mdbc"}},
       {"carbopol_gate_300k_mdbc", "gate3d_carbopol.toml", {"run.dp=0.0045", "physics.boundary=mdbc"}},
   };
+  // One option at a time on dsph_107k (DBC, artificial viscosity, no DDT, Symplectic). The
+  // disabled effects cost no instruction by construction (`if constexpr` in the passes, no
+  // buffer allocated): effect_base against effect_base_again bounds what "off" can cost.
+  const std::vector<std::string> hb = {"physics.viscosity=laminar", "material.0.rheology=herschel-bulkley",
+                                       "material.0.tau_y=57.12", "material.0.K=15.35", "material.0.n=0.42",
+                                       "material.0.eta_max=1000"};
+  auto with = [](std::vector<std::string> a, const std::vector<std::string>& more) {
+    a.insert(a.end(), more.begin(), more.end());
+    return a;
+  };
+  const std::vector<Bench> effects = {
+      {"effect_base", "dambreak3d_dsph.toml", {"run.dp=0.011"}},
+      {"effect_base_again", "dambreak3d_dsph.toml", {"run.dp=0.011"}},
+      {"effect_ddt_molteni", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.density_diffusion=molteni"}},
+      {"effect_ddt_fourtakas", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.density_diffusion=fourtakas"}},
+      {"effect_laminar", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.viscosity=laminar"}},
+      {"effect_laminar_sps", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.viscosity=laminar+sps"}},
+      {"effect_hb_sph_rate", "dambreak3d_dsph.toml", with({"run.dp=0.011"}, hb)},
+      {"effect_hb_fda_rate", "dambreak3d_dsph.toml", with({"run.dp=0.011", "physics.shear_rate=fda"}, hb)},
+      {"effect_hb_constitutive", "dambreak3d_dsph.toml",
+       with({"run.dp=0.011", "physics.viscous_form=constitutive"}, hb)},
+      {"effect_verlet", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.integrator=verlet"}},
+      {"effect_cubic_kernel", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.kernel=cubic"}},
+      {"effect_mdbc", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.boundary=mdbc"}},
+      {"effect_ghost", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.boundary=ghost"}},
+  };
+  b.insert(b.end(), effects.begin(), effects.end());
   // N ~ dp^-3 on the DualSPHysics case: 108,770 particles at dp = 0.011 m.
   for (const double n : {0.1e6, 0.3e6, 1e6, 3e6, 10e6}) {
     const double dp = 0.011 * std::cbrt(0.10877e6 / n);
@@ -54,8 +85,12 @@ std::string source_dir() {
   return BREACH_SOURCE_DIR;
 }
 
+bool in_group(const std::string& bench, const std::string& group) {
+  return bench.rfind(group + "_", 0) == 0;
+}
+
 int run_bench(const std::string& backend, long steps, long warmup, const std::string& only, const std::string& csv,
-              bool list, int cell_reach, const std::string& nlist) {
+              bool list, int cell_reach, const std::string& nlist, const std::vector<std::string>& extra_sets) {
   std::vector<Bench> all = benches();
   if (list) {
     for (const auto& b : all) {
@@ -68,14 +103,15 @@ int run_bench(const std::string& backend, long steps, long warmup, const std::st
   std::vector<Bench> chosen;
   if (only.empty()) {
     for (const auto& b : all)
-      if (b.name.rfind("scaling_", 0) != 0) chosen.push_back(b);  // the scaling series only on request
+      if (!in_group(b.name, "scaling") && !in_group(b.name, "effect")) chosen.push_back(b);  // groups on request
   } else {
     std::stringstream ss(only);
     std::string name;
     while (std::getline(ss, name, ',')) {
       bool found = false;
       for (const auto& b : all)
-        if (b.name == name || (name == "scaling" && b.name.rfind("scaling_", 0) == 0)) {
+        if (b.name == name || (name == "scaling" && in_group(b.name, "scaling")) ||
+            (name == "effects" && in_group(b.name, "effect"))) {
           chosen.push_back(b);
           found = true;
         }
@@ -90,33 +126,49 @@ int run_bench(const std::string& backend, long steps, long warmup, const std::st
     fmt::print(stderr, "error: cannot write '{}'\n", csv);
     return 1;
   }
-  out << "benchmark,particles,steps,wall_s,particle_steps_per_s,ms_per_step,bytes_per_particle,backend,device\n";
+  out << "benchmark,particles,steps,wall_s,particle_steps_per_s,ms_per_step,bytes_per_particle,list_overflows,backend,"
+         "device,error\n";
   fmt::print("{:<26} {:>10} {:>6} {:>9} {:>14} {:>9} {:>8}  {}\n", "benchmark", "particles", "steps", "wall s",
              "particle-st/s", "ms/step", "B/part", "device");
+  int failures = 0;
   for (const auto& b : chosen) {
-    const Scene scene = read_scene(source_dir() + "/cases/" + b.scene, b.sets);
-    const ParticleSet ps = build_particles(scene);
-    SolverSetup setup = make_setup(scene, ps);
-    setup.cell_reach = cell_reach;
-    if (nlist == "on") setup.neighbour_list = NeighbourListMode::on;
-    if (nlist == "off") setup.neighbour_list = NeighbourListMode::off;
-    auto engine = make_engine(backend.empty() ? scene.run.backend : backend, setup, ps);
-    for (long k = 0; k < warmup; ++k) engine->step();
-    engine->time();  // every step ends with host reductions (dt), so the device is idle here
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long k = 0; k < steps; ++k) engine->step();
-    (void)engine->count_out();  // a device-to-host read: all timed work has finished
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double pss = double(ps.size()) * double(steps) / wall;
-    const double ms = 1000.0 * wall / double(steps);
-    fmt::print("{:<26} {:>10} {:>6} {:>9.3f} {:>14.4g} {:>9.3f} {:>8}  {} ({})\n", b.name, ps.size(), steps, wall, pss,
-               ms, engine->bytes_per_particle(), engine->device_name(), engine->backend());
-    out << fmt::format("{},{},{},{:.6f},{:.6g},{:.6f},{},{},\"{}\"\n", b.name, ps.size(), steps, wall, pss, ms,
-                       engine->bytes_per_particle(), engine->backend(), engine->device_name());
+    try {
+      std::vector<std::string> sets = b.sets;
+      sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
+      const Scene scene = read_scene(source_dir() + "/cases/" + b.scene, sets);
+      const ParticleSet ps = build_particles(scene);
+      SolverSetup setup = make_setup(scene, ps);
+      setup.cell_reach = cell_reach;
+      if (nlist == "on") setup.neighbour_list = NeighbourListMode::on;
+      if (nlist == "off") setup.neighbour_list = NeighbourListMode::off;
+      auto engine = make_engine(backend.empty() ? scene.run.backend : backend, setup, ps);
+      for (long k = 0; k < warmup; ++k) engine->step();
+      engine->time();  // every step ends with a host read (dt), so the device is idle here
+      const auto t0 = std::chrono::steady_clock::now();
+      for (long k = 0; k < steps; ++k) engine->step();
+      (void)engine->count_out();  // a device-to-host read: all timed work has finished
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double pss = double(ps.size()) * double(steps) / wall;
+      const double ms = 1000.0 * wall / double(steps);
+      const std::int64_t over = engine->list_overflows();
+      fmt::print("{:<26} {:>10} {:>6} {:>9.3f} {:>14.4g} {:>9.3f} {:>8}  {} ({}){}\n", b.name, ps.size(), steps, wall,
+                 pss, ms, engine->bytes_per_particle(), engine->device_name(), engine->backend(),
+                 over > 0 ? fmt::format(", {} list overflows", over) : std::string());
+      out << fmt::format("{},{},{},{:.6f},{:.6g},{:.6f},{},{},{},\"{}\",\n", b.name, ps.size(), steps, wall, pss, ms,
+                         engine->bytes_per_particle(), over, engine->backend(), engine->device_name());
+    } catch (const std::exception& e) {
+      // One failing scene (a blow-up, a refused combination) is a row, not the end of the table.
+      ++failures;
+      std::string what = e.what();
+      for (auto& c : what)
+        if (c == '"' || c == '\n') c = '\'';
+      fmt::print("{:<26} error: {}\n", b.name, what);
+      out << fmt::format("{},,,,,,,,,,\"{}\"\n", b.name, what);
+    }
     out.flush();
   }
   fmt::print("{}\n", csv);
-  return 0;
+  return failures ? 1 : 0;
 }
 
 }  // namespace
@@ -129,6 +181,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto list = std::make_shared<bool>(false);
   auto cell_reach = std::make_shared<int>(0);
   auto nlist = std::make_shared<std::string>("auto");
+  auto sets = std::make_shared<std::vector<std::string>>();
   bench->add_option("--backend", *backend, "auto | cpu | cuda (default: each scene's run.backend)")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   bench->add_option("--steps", *steps, "Timed steps per benchmark")->check(CLI::PositiveNumber);
@@ -140,10 +193,11 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0, 3));
   bench->add_option("--neighbour-list", *nlist, "auto (the backend's default: on for cuda) | on | off")
       ->check(CLI::IsMember({"auto", "on", "off"}));
+  bench->add_option("--set", *sets, "key=value applied to every chosen benchmark's scene (after its own)");
   bench->add_flag("--list", *list, "List the benchmarks and their scenes");
   bench->callback([=, &exit_code] {
     try {
-      exit_code = run_bench(*backend, *steps, *warmup, *only, *csv, *list, *cell_reach, *nlist);
+      exit_code = run_bench(*backend, *steps, *warmup, *only, *csv, *list, *cell_reach, *nlist, *sets);
     } catch (const SceneError& e) {
       fmt::print(stderr, "error: {}\n", e.what());
       exit_code = 2;

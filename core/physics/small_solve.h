@@ -1,5 +1,10 @@
-// Breach: the small dense solves of the boundary modules' corrected interpolation (mDBC's
-// and the ghosts' 3x3 / 4x4 systems), device-callable.
+// Breach: the first-order corrected interpolation of the boundary modules (mDBC and ghost
+// particles) at a node x_g, device-callable: the moment system summed over the fluid
+// neighbours j of the node, and the small dense solve.
+//   [ sum V W            sum V W (x_j - x_g)^T       ] [ f_g      ]   [ sum w_f W      ]
+//   [ sum V grad W       sum V grad W (x_j - x_g)^T  ] [ grad f_g ] = [ sum w_f grad W ]
+// (4 x 4 in 3D, 3 x 3 on x-z in 2D), for up to two fields f at once, each with its
+// right-hand-side weight w_f (V_j f_j; mDBC's density passes m_j, the same thing).
 #pragma once
 
 #include "core/exec/hd.h"
@@ -44,14 +49,46 @@ BREACH_HD real solve_small_rhs(real a[4][4], real b[4][2], int n, int k, real x[
   return det;
 }
 
-// One right-hand side (the same elimination, so the same arithmetic).
-BREACH_HD real solve_small(real a[4][4], real b[4], int n, real x[4]) {
-  real bb[4][2], xx[4][2];
-  for (int r = 0; r < 4; ++r) bb[r][0] = bb[r][1] = b[r];
-  const real det = solve_small_rhs(a, bb, n, 1, xx);
-  if (det != real(0))
-    for (int r = 0; r < n; ++r) x[r] = xx[r][0];
-  return det;
-}
+// The moment system of the corrected interpolation for K <= 2 fields, summed pair by pair.
+template <int K>
+struct CorrectedSystem {
+  static_assert(K >= 1 && K <= 2, "one or two fields");
+  int dim;
+  real a[4][4] = {};
+  real b[4][2] = {};
+
+  BREACH_HD explicit CorrectedSystem(int d) : dim(d) {}
+  BREACH_HD int size() const { return dim == 2 ? 3 : 4; }
+  // The Shepard sum sum V W (how much fluid the node sees).
+  BREACH_HD real shepard() const { return a[0][0]; }
+
+  // One neighbour j: r = x_g - x_j, W and grad W (with respect to x_g), its volume V_j and
+  // the fields' right-hand-side weights.
+  BREACH_HD void add(Vec3 r, real w, Vec3 gw, real vol, const real (&rhs)[K]) {
+    const real d[4] = {real(1), -r.x, -r.y, -r.z};  // 1, x_j - x_g
+    const real gr[4] = {w, gw.x, gw.y, gw.z};
+    int ri = 0;
+    for (int row = 0; row < 4; ++row) {
+      if (dim == 2 && row == 2) continue;
+      int ci = 0;
+      for (int col = 0; col < 4; ++col) {
+        if (dim == 2 && col == 2) continue;
+        a[ri][ci] += vol * gr[row] * d[col];
+        ++ci;
+      }
+      for (int k = 0; k < K; ++k) b[ri][k] += rhs[k] * gr[row];
+      ++ri;
+    }
+  }
+
+  // Solves in place (the sums are consumed): x[0][k] is f_k at the node, x[1..][k] its
+  // gradient (see gradient()). Returns the determinant (0 when singular, x then unset).
+  BREACH_HD real solve(real x[4][2]) { return solve_small_rhs(a, b, size(), K, x); }
+
+  // The gradient of field k from a solution, as a 3-vector (y component 0 in 2D).
+  BREACH_HD Vec3 gradient(const real x[4][2], int k) const {
+    return dim == 2 ? Vec3{x[1][k], real(0), x[2][k]} : Vec3{x[1][k], x[2][k], x[3][k]};
+  }
+};
 
 }  // namespace breach

@@ -510,7 +510,10 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
            fmt::format("unknown boundary module '{}'; available: dbc, mdbc, ghost", *b));
     ph.boundary = *b;
   }
-  static const Choices<std::string> slips{{"no-slip", "no-slip"}, {"free-slip", "free-slip"}, {"density", "density"}};
+  static const Choices<std::string> slips{{"no-slip", "no-slip"},
+                                          {"free-slip", "free-slip"},
+                                          {"density", "density"},
+                                          {"no-slip-viscous", "no-slip-viscous"}};
   if (const auto sl = opt_choice(p, "mdbc_slip", slips)) {
     if (ph.boundary == "ghost")
       fail(p.get("mdbc_slip"), p.key("mdbc_slip"),

@@ -183,7 +183,8 @@ class Engine final : public EngineBase {
       ghost_by_id_ = std::move(g);  // for restore_state, which brings its own particle order
       s_.ghost_offset.clear();
     }
-    // The module's no-slip velocities for the viscous terms (Marrone ghosts), when one reads
+    // The module's no-slip velocities for the viscous terms (Marrone ghosts, mDBC
+    // no-slip-viscous), when one reads
     // them; rewritten by the module's pass before every use, so never sorted or saved.
     if (boundary_->pair_rule().viscous_velocity_field && s_.viscosity != ViscosityKind::artificial)
       viscous_vel_.resize(n_);
@@ -305,9 +306,10 @@ class Engine final : public EngineBase {
   }
 
   HostSnapshot snapshot() override {
-    // Ghost values at the current positions (the integrators carry a boundary particle's
-    // state from the start of the step; the fluid never reads it, so this changes no result).
-    if (boundary_->prepare_kind() == BoundaryPrepareKind::ghost_particles) {
+    // mDBC's and the ghosts' boundary values at the current positions (the integrators carry
+    // a boundary particle's state from the start of the step, and the boundary pass of the
+    // next force pass overwrites it before anything reads it, so this changes no result).
+    if (boundary_->prepare_kind() != BoundaryPrepareKind::none) {
       if (s_.kernel == KernelKind::wendland) boundary_pass(wendland());
       else boundary_pass(cubic());
     }
@@ -417,7 +419,8 @@ class Engine final : public EngineBase {
     return NeighbourListView{nl_index_.data(), nl_count_.data(), std::uint32_t(n_), list_capacity_};
   }
   // Particles whose candidates overflowed the list's capacity (they use the cell grid).
-  std::int64_t list_overflows() {
+  bool neighbour_list_on() const override { return use_list_; }
+  std::int64_t list_overflows() override {
     if (!use_list_) return 0;
     const auto c = nl_count_.download();
     std::int64_t k = 0;
@@ -479,8 +482,8 @@ class Engine final : public EngineBase {
   }
 
   // The boundary module's device pass (one dispatch point, like the kernel's), before every
-  // force pass; and before a snapshot where the boundary state is derived from the fluid
-  // (Marrone ghosts), so that the snapshot shows what the force pass sees.
+  // force pass; and before a snapshot (mDBC, Marrone ghosts: the boundary state is derived
+  // from the fluid), so that the snapshot shows what the force pass sees.
   template <class Kernel>
   void boundary_pass(const Kernel& k) {
     const BoundaryPrepareKind prep = boundary_->prepare_kind();
@@ -495,7 +498,7 @@ class Engine final : public EngineBase {
       if (prep == BoundaryPrepareKind::ghost_nodes)
         Exec::for_each(n_, MdbcPass<Kernel>{grid(), k, real(s_.mass_fluid), real(s_.rho0), s_.dim,
                                             boundary_->options().slip, bk, pos_.data(), ghost_.data(),
-                                            vel_rho_.data()});
+                                            vel_rho_.data(), viscous_vel_.size() ? viscous_vel_.data() : nullptr});
       else  // ghost_particles; wall accelerations 0: Breach's motions are piecewise-constant velocities
         Exec::for_each(n_, GhostPass<Kernel>{grid(), k, eos_(), real(s_.mass_fluid), s_.dim,
                                              Vec3{real(s_.gravity[0]), real(s_.gravity[1]), real(s_.gravity[2])},

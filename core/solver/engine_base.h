@@ -49,6 +49,10 @@ class EngineBase {
   virtual std::size_t bytes_per_particle() const = 0;
   virtual std::string backend() const = 0;
   virtual std::string device_name() const = 0;
+  // The per-step neighbour list: whether this run uses one, and how many particles overflowed
+  // its capacity in the last build (they fall back to the cell-grid query: correct, slower).
+  virtual bool neighbour_list_on() const = 0;
+  virtual std::int64_t list_overflows() = 0;
   // Checkpoints: the whole state, and a restore that continues bit for bit.
   virtual EngineState save_state() = 0;
   virtual void restore_state(const EngineState& state) = 0;

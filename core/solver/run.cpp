@@ -244,6 +244,17 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   if (opt.resume) j["resumed_from_time_s"] = resume_time;
   j["active_effects"] = setup.active_effects();
   j["bytes_per_particle"] = engine->bytes_per_particle();
+  if (engine->neighbour_list_on()) {
+    // Particles beyond the list's capacity take the cell-grid query (correct but slower);
+    // counted over the last step's list.
+    const std::int64_t over = engine->list_overflows();
+    j["neighbour_list"] = {{"on", true}, {"capacity", neighbour_list_capacity(setup)}, {"overflows_last_step", over}};
+    if (over > 0 && !opt.quiet)
+      fmt::print(stderr, "note: {} particles overflowed the neighbour list (capacity {}) in the last step\n", over,
+                 neighbour_list_capacity(setup));
+  } else {
+    j["neighbour_list"] = {{"on", false}};
+  }
   j["backend"] = res.backend;
   j["device"] = res.device;
   j["dp_m"] = setup.dp;

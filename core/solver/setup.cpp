@@ -122,7 +122,10 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.max_steps = scene.run.max_steps;
   s.domain = scene.domain;
   s.boundary = ph.boundary;
-  s.boundary_options.slip = ph.mdbc_slip == "density" ? 0 : ph.mdbc_slip == "free-slip" ? 2 : 1;
+  s.boundary_options.slip = ph.mdbc_slip == "density"           ? 0
+                            : ph.mdbc_slip == "free-slip"       ? 2
+                            : ph.mdbc_slip == "no-slip-viscous" ? 3
+                                                                : 1;
   if (uses_ghost_offsets(make_boundary_module(s.boundary, s.boundary_options)->prepare_kind())) {
     const WallNormals wn = compute_wall_normals(scene, particles);
     s.ghost_offset.resize(particles.size());

@@ -78,6 +78,7 @@ Result run_tank(const std::string& file, double centre_x, double centre_y, doubl
       const auto& x = snap.position[i];
       if (snap.code[i] != kFluid || x.z > res.min_fluid_z + 0.5 * s.dp) continue;
       if (x.x < 2 * s.h || x.x > tank_x - 2 * s.h) continue;
+      if (s.dim == 3 && (x.y < 2 * s.h || x.y > tank_x - 2 * s.h)) continue;  // square 3D tanks
       zsum += x.z;
       n += 1;
       res.bed_pressure_error = std::max(res.bed_pressure_error,
@@ -90,6 +91,7 @@ Result run_tank(const std::string& file, double centre_x, double centre_y, doubl
       const auto& x = snap.position[i];
       if (snap.code[i] != kFixedWall || x.z >= 0 || x.z < -s.dp) continue;
       if (x.x < 2 * s.h || x.x > tank_x - 2 * s.h) continue;
+      if (s.dim == 3 && (x.y < 2 * s.h || x.y > tank_x - 2 * s.h)) continue;
       res.wall_pressure_error = std::max(res.wall_pressure_error,
                                          std::abs(snap.pressure[i] - s.rho0 * g * (H - x.z)) / (s.rho0 * g * H));
     }
@@ -138,6 +140,35 @@ TEST(Hydrostatic, Tank2DWithMdbc) {
   EXPECT_LT(r.bed_pressure_error, 0.025);
 }
 TEST(Hydrostatic, Tank3DWithDbc) { expect_at_rest(run_tank("hydrostatic3d.toml", 0.15, 0.15, 0.3), 0.3); }
+// The 3D tank of issue 6 (dp 0.02 m, 1 s, h = sqrt(3) dp: the kernel's gradient moment is
+// 0.9975 here, so the fluid's own discretisation error is small, unlike the 2D tank below).
+// Errors against rho g (H - z) with H the still-water height (the column's weight over the
+// bed). Ghosts: measured gap 0.51 dp, bed row within 0.85 %, first wall layer 0.95 %.
+TEST(Hydrostatic, Tank3DWithGhostWithinOnePercent) {
+  const Result r = run_tank("hydrostatic3d.toml", 0.15, 0.15, 0.3, {"physics.boundary=ghost"});
+  expect_at_rest(r, 0.3);
+  EXPECT_LE(r.gap_dp, 0.6);
+  EXPECT_LE(r.bed_pressure_error, 0.01);
+  EXPECT_LE(r.wall_pressure_error, 0.01);
+}
+// mDBC with free-slip velocities in the inviscid terms (mdbc_slip = no-slip-viscous; the
+// viscous terms, absent here, would see no-slip). DualSPHysics' plain no-slip (the default)
+// lets the fluid creep into the tank's vertical edges and the bed pressure drift 5 % low by
+// 1 s (validation/boundaries.md); this mode holds the tank at rest. The 1 % target of issue 6
+// is NOT MET: measured gap 0.50 dp, bed row within 1.23 %, first wall layer 1.37 % (plain
+// no-slip: 0.47 dp, 4.6 %, 5.9 %; ghosts 0.85 %, 0.95 %). The test guards the measured level
+// (1.6 %) and prints the target's state.
+TEST(Hydrostatic, Tank3DWithMdbcNoSlipViscousReported) {
+  const Result r = run_tank("hydrostatic3d.toml", 0.15, 0.15, 0.3,
+                            {"physics.boundary=mdbc", "physics.mdbc_slip=no-slip-viscous"});
+  expect_at_rest(r, 0.3);
+  EXPECT_LE(r.gap_dp, 0.6);
+  std::printf("mDBC no-slip-viscous tank 3D: bed row %.4f, first wall layer %.4f (issue 6 target 0.01: %s)\n",
+              r.bed_pressure_error, r.wall_pressure_error,
+              r.bed_pressure_error <= 0.01 && r.wall_pressure_error <= 0.01 ? "met" : "not met");
+  EXPECT_LE(r.bed_pressure_error, 0.016);
+  EXPECT_LE(r.wall_pressure_error, 0.016);
+}
 // Marrone ghosts (issue 6): the wall particles carry the fluid's pressure continued across the
 // wall by rho g (z_node - z_b), with no repulsion: the lowest fluid layer rests at the wall
 // surface's half-spacing. One run for the two tests below.

@@ -69,6 +69,14 @@ TEST(Poiseuille, NewtonianWithMdbcWallsWithinOnePercent) {
   EXPECT_LT(r.l2, 0.01);
 }
 
+// mDBC with free-slip velocities in the inviscid terms and no-slip in the viscous one
+// (mdbc_slip = no-slip-viscous, through the viscous velocity field). Measured 0.63 % (plain
+// no-slip 0.64 %).
+TEST(Poiseuille, NewtonianWithMdbcNoSlipViscousWithinOnePercent) {
+  const NewtonianResult r = run_newtonian({"physics.boundary=mdbc", "physics.mdbc_slip=no-slip-viscous"});
+  EXPECT_LT(r.l2, 0.01);
+}
+
 // Marrone ghosts (issue 6): no-slip in the viscous term through the ghosts' viscous velocity
 // field; within 1 %. Measured 0.64 % (t = 7.5 s; the node velocity is the Shepard value: with
 // the first-order corrected one, 1.65 %, see boundaries/ghost/ghost_pass.h).

@@ -2,7 +2,7 @@
 """The boundary-module comparison of issue 6, from `breach run` output directories.
 
     python3 boundary_report.py --out DIR --gate dbc=RUN mdbc=RUN ghost=RUN \
-        --slump dbc=RUN mdbc=RUN ghost=RUN [--hydro dbc=RUN mdbc=RUN ghost=RUN]
+        --slump dbc=RUN mdbc=RUN ghost=RUN [--hydro dbc=RUN ...] [--hydro3d dbc=RUN ...]
 
 (any module names; one row per MODULE=RUN)
 
@@ -15,10 +15,10 @@ gate  (cases/gate2d_viscous.toml): the first passage of fluid past the gate's do
       each snapshot before the passage, in dp.
 slump (cases/slump2d_viscous.toml): the front at 1 s and 2 s against Huppert (1982),
       x_N = 1.411 (g A^3 t / (3 nu))^(1/5).
-hydro (cases/hydrostatic2d.toml): the mean height of the lowest fluid layer (the gap; a
+hydro, hydro3d (cases/hydrostatic2d.toml, hydrostatic3d.toml): the mean height of the lowest fluid layer (the gap; a
       wall at its surface gives 0.5 dp) and its pressure error against rho g (H - z), and
       the same error for the first wall layer under the bed (the wall's own pressure, as
-      the snapshot holds it).
+      the snapshot holds it), and the side wall's first layer and its gap to the fluid.
 Every run's wall time and particle-steps per second (summary.json) go beside its accuracy.
 Writes DIR/boundaries_table.md, DIR/boundaries.csv and DIR/boundaries.png.
 """
@@ -111,21 +111,47 @@ def slump(run):
 
 
 def hydro(run):
+    """The hydrostatic tank, 2D (x-z) or 3D: the wall box from [0,0,0] to `max` of the scene's
+    first wall. H is the still-water height of the scene (the fluid block's top: the column's
+    weight over the bed area is rho0 g H exactly, whatever the compression; the highest
+    particle + dp/2 sits about 0.5 % above it after settling). Errors are the
+    largest |p - rho g (H - z)| / (rho g H) over the particles at least 2h from the side walls
+    (bed) or from the bed, the free surface and the other walls (side walls)."""
     sc = scene(run)
     dp = sc["run"]["dp"]
+    dim = sc["domain"].get("dim", 2)
     s = load(sorted(glob.glob(os.path.join(run, "snapshots", "snap_*.h5")))[-1])
     f = s["code"] == 0
     p, pr = s["position"][f], s["pressure"][f]
-    H = p[:, 2].max() + 0.5 * dp
-    L = sc["wall"][0]["max"][0]
-    h = dp * np.sqrt(2) * sc.get("physics", {}).get("coefh", 1.0)
-    low = (p[:, 2] < p[:, 2].min() + 0.5 * dp) & (p[:, 0] > 2 * h) & (p[:, 0] < L - 2 * h)
-    err = np.abs(pr[low] - 1000 * 9.81 * (H - p[low, 2])).max() / (1000 * 9.81 * H)
+    H = sc["fluid"][0]["max"][2] - sc["fluid"][0]["min"][2]
+    L = sc["wall"][0]["max"]
+    h = dp * np.sqrt(dim) * sc.get("physics", {}).get("coefh", 1.0)
+    rgH = 1000 * 9.81 * H
+
+    def away(q, axes):  # at least 2h from the walls normal to the given axes
+        m = np.ones(len(q), bool)
+        for a in axes:
+            m &= (q[:, a] > 2 * h) & (q[:, a] < L[a] - 2 * h)
+        return m
+
+    horiz = [0, 1] if dim == 3 else [0]
+    low = (p[:, 2] < p[:, 2].min() + 0.5 * dp) & away(p, horiz)
+    err = np.abs(pr[low] - 1000 * 9.81 * (H - p[low, 2])).max() / rgH
     w = s["code"] == 1
     pw, prw = s["position"][w], s["pressure"][w]
-    first = (pw[:, 2] < 0) & (pw[:, 2] > -dp) & (pw[:, 0] > 2 * h) & (pw[:, 0] < L - 2 * h)
-    werr = np.abs(prw[first] - 1000 * 9.81 * (H - pw[first, 2])).max() / (1000 * 9.81 * H)
-    return dict(gap_dp=float(p[low, 2].mean() / dp), p_err=float(err), wall_err=float(werr))
+    first = (pw[:, 2] < 0) & (pw[:, 2] > -dp) & away(pw, horiz)
+    werr = np.abs(prw[first] - 1000 * 9.81 * (H - pw[first, 2])).max() / rgH
+    out = dict(gap_dp=float(p[low, 2].mean() / dp), p_err=float(err), wall_err=float(werr))
+    # The side wall at x = 0: its first layer behind the surface, from 2h above the bed to 2h
+    # below the free surface (and 2h from the other walls in 3D); the fluid's gap to it.
+    side = (pw[:, 0] < 0) & (pw[:, 0] > -dp) & (pw[:, 2] > 2 * h) & (pw[:, 2] < H - 2 * h)
+    if dim == 3:
+        side &= away(pw, [1])
+    if side.any():
+        out["side_err"] = float(np.abs(prw[side] - 1000 * 9.81 * (H - pw[side, 2])).max() / rgH)
+        col = (p[:, 2] > 2 * h) & (p[:, 2] < H - 2 * h)
+        out["side_gap_dp"] = float(p[col, 0].min() / dp)
+    return out
 
 
 def main():
@@ -134,6 +160,7 @@ def main():
     ap.add_argument("--gate", nargs="*")
     ap.add_argument("--slump", nargs="*")
     ap.add_argument("--hydro", nargs="*")
+    ap.add_argument("--hydro3d", nargs="*")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     rows = ["| case | module | result | wall s | particle-steps/s | device |", "|---|---|---|---|---|---|"]
@@ -161,14 +188,21 @@ def main():
         ax[1].plot(s["t"], s["x"], label=mod)
         tt = np.linspace(0.2, s["t"].max(), 50)
         ax[1].plot(tt, huppert(tt, s["A"], s["nu"]), "k--", lw=1)
-    for mod, run in pairs(a.hydro):
-        hy, sm = hydro(run), summary(run)
-        rows.append(f"| hydrostatic 2D | {mod} | lowest layer {hy['gap_dp']:.3f} dp above the bed, its pressure within "
-                    f"{100 * hy['p_err']:.2f} % of rho g H; first wall layer within {100 * hy['wall_err']:.2f} % "
-                    f"| {sm['wall_seconds']:.1f} | {sm['particle_steps_per_second']:.3g} | {sm['device']} |")
-        csv.append(f"hydrostatic,{mod},gap_dp,{hy['gap_dp']:.4f},0.5,{sm['wall_seconds']:.2f},{sm['particle_steps_per_second']:.4g},{sm['device']}")
-        csv.append(f"hydrostatic,{mod},bed_pressure_error,{hy['p_err']:.5f},0,{sm['wall_seconds']:.2f},{sm['particle_steps_per_second']:.4g},{sm['device']}")
-        csv.append(f"hydrostatic,{mod},wall_pressure_error,{hy['wall_err']:.5f},0,{sm['wall_seconds']:.2f},{sm['particle_steps_per_second']:.4g},{sm['device']}")
+    for label, key, runs in (("hydrostatic 2D", "hydrostatic", a.hydro), ("hydrostatic 3D", "hydrostatic3d", a.hydro3d)):
+        for mod, run in pairs(runs):
+            hy, sm = hydro(run), summary(run)
+            side = (f"; side wall's first layer within {100 * hy['side_err']:.2f} %, fluid {hy['side_gap_dp']:.3f} dp "
+                    f"from it" if "side_err" in hy else "")
+            rows.append(f"| {label} | {mod} | lowest layer {hy['gap_dp']:.3f} dp above the bed, its pressure within "
+                        f"{100 * hy['p_err']:.2f} % of rho g H; first wall layer within {100 * hy['wall_err']:.2f} %{side} "
+                        f"| {sm['wall_seconds']:.1f} | {sm['particle_steps_per_second']:.3g} | {sm['device']} |")
+            tail = f"{sm['wall_seconds']:.2f},{sm['particle_steps_per_second']:.4g},{sm['device']}"
+            csv.append(f"{key},{mod},gap_dp,{hy['gap_dp']:.4f},0.5,{tail}")
+            csv.append(f"{key},{mod},bed_pressure_error,{hy['p_err']:.5f},0,{tail}")
+            csv.append(f"{key},{mod},wall_pressure_error,{hy['wall_err']:.5f},0,{tail}")
+            if "side_err" in hy:
+                csv.append(f"{key},{mod},side_wall_pressure_error,{hy['side_err']:.5f},0,{tail}")
+                csv.append(f"{key},{mod},side_gap_dp,{hy['side_gap_dp']:.4f},0.5,{tail}")
     ax[0].set_xlabel("t (s)"); ax[0].set_ylabel("front x (m)"); ax[0].set_title("gate: front downstream of the gate")
     ax[1].set_xlabel("t (s)"); ax[1].set_ylabel("front x (m)"); ax[1].set_title("viscous slump (dashed: Huppert 1982)")
     for x in ax:
