@@ -68,6 +68,8 @@ std::vector<Bench> benches() {
       {"effect_verlet", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.integrator=verlet"}},
       {"effect_cubic_kernel", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.kernel=cubic"}},
       {"effect_mdbc", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.boundary=mdbc"}},
+      {"effect_mdbc_nsv", "dambreak3d_dsph.toml",
+       {"run.dp=0.011", "physics.boundary=mdbc", "physics.mdbc_slip=no-slip-viscous"}},
       {"effect_ghost", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.boundary=ghost"}},
   };
   b.insert(b.end(), effects.begin(), effects.end());
