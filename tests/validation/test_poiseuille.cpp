@@ -5,6 +5,8 @@
 // one. mDBC and ghost walls (issue 6) are to meet 1 %.
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -166,7 +168,10 @@ double couette_wall_stress(const std::vector<std::string>& sets, bool newtonian_
   }
   const Scene scene = read_scene_string(t, path, sets);
   RunOptions opt;
-  opt.out_dir = testing::temp_dir(newtonian_law ? "couette_newtonian" : "couette_carbopol");
+  std::string tag = newtonian_law ? "couette_newtonian" : "couette_carbopol";
+  for (const auto& x : sets)  // one folder per variant: ctest runs the tests in parallel
+    for (const char c : x) tag += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  opt.out_dir = testing::temp_dir(tag);
   opt.backend = "cpu";
   opt.quiet = true;
   const RunResult r = run_scene(scene, opt, validation::scene_probes());
@@ -185,23 +190,33 @@ double couette_wall_stress(const std::vector<std::string>& sets, bool newtonian_
 }
 
 // A Newtonian fluid through the law path (power law, n = 1, K = 10 Pa s): tau_w = K U / H
-// = 100 Pa. Measured 99.86 Pa (0.14 %).
+// = 100 Pa. Measured 99.37 Pa (-0.6 %).
 TEST(Couette, NewtonianWallStressWithMdbcWithinOnePercent) {
   const double tau = couette_wall_stress({}, true);
   std::printf("Couette (Newtonian law, mDBC): wall shear stress %.3f Pa vs exact 100 Pa\n", tau);
   EXPECT_NEAR(tau, 100.0, 1.0);
 }
 
-// The paper's Carbopol: tau_w = tau_y + K (U/H)^n = 97.43 Pa. Measured 110.5 Pa (+13 %):
-// issue 3 asks for 3 %; reported with a regression bound until the near-wall viscosity is
-// understood (the mean shear rate is 9.9 1/s, so the law's stress in the gap is right; the
-// excess is in the wall pairs).
-TEST(Couette, CarbopolWallStressWithMdbcReported) {
+// The paper's Carbopol: tau_w = tau_y + K (U/H)^n = 97.49 Pa (issue 3: within 3 %), SPH
+// shear rate. Measured 96.81 Pa (-0.7 %) since the walls compute their own rate and viscosity
+// (session 3; it was 110.5 Pa, +13 %, when wall particles took the fluid's viscosity).
+TEST(Couette, CarbopolWallStressWithMdbcWithinThreePercent) {
   const double tau = couette_wall_stress({});
   const double exact = 57.12 + 15.35 * std::pow(10.0, 0.42);
-  std::printf("Couette (Carbopol HB, mDBC): wall shear stress %.3f Pa vs exact %.3f Pa (%.1f %%)\n", tau, exact,
-              100 * (tau / exact - 1));
-  EXPECT_NEAR(tau, exact, 0.2 * exact);
+  std::printf("Couette (Carbopol HB, mDBC, SPH rate): wall shear stress %.3f Pa vs exact %.3f Pa (%.1f %%)\n", tau,
+              exact, 100 * (tau / exact - 1));
+  EXPECT_NEAR(tau, exact, 0.03 * exact);
+}
+
+// The same with the pairwise finite-difference (FDA) rate: measured 106.77 Pa (+9.5 %), outside
+// the 3 % target. Reported, not hidden (issue 3); the bound guards the measured level.
+TEST(Couette, CarbopolWallStressFdaRateReported) {
+  const double tau = couette_wall_stress({"physics.shear_rate=fda"});
+  const double exact = 57.12 + 15.35 * std::pow(10.0, 0.42);
+  std::printf("Couette (Carbopol HB, mDBC, FDA rate): wall shear stress %.3f Pa vs exact %.3f Pa (%.1f %%; "
+              "issue 3 target 3 %%: %s)\n",
+              tau, exact, 100 * (tau / exact - 1), std::abs(tau / exact - 1) <= 0.03 ? "met" : "not met");
+  EXPECT_NEAR(tau, exact, 0.12 * exact);
 }
 
 }  // namespace
