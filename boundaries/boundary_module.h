@@ -35,6 +35,10 @@ struct BoundaryPairRule {
   // inviscid terms). The engine allocates the field only when this is set and a viscous term
   // is on (estimate_bytes_per_particle mirrors it).
   bool viscous_velocity_field = false;
+  // The pressure term of a fluid-wall pair uses max(p, 0) for both pressures: the wall pushes
+  // the fluid and never pulls it (scene physics.wall_tension = "none"; the engine sets it,
+  // for every module).
+  bool wall_pressure_no_tension = false;
 };
 
 // What a module sees in prepare(): the sorted particle arrays of the backend in use.

@@ -9,7 +9,10 @@
 //  * ghosts do not integrate continuity (the pass sets their density every force pass);
 //  * no 2 v_wall - v_i mirror in the non-Newtonian terms: the viscous terms read the ghosts'
 //    no-slip velocities 2 v_wall - v_g from the viscous velocity field instead, while
-//    continuity, pressure and artificial viscosity see the free-slip velocities.
+//    continuity, pressure and artificial viscosity see the free-slip velocities;
+//  * the walls carry the fluid's tension (p < 0) by default, so a thin, fast jet in tension
+//    is drawn into the wall (4.9 dp into the bed at dp = 10 mm on the 2D gate scene);
+//    physics.wall_tension = "none" floors a fluid-wall pair's pressures at 0 (0.1 dp there).
 #pragma once
 
 #include "boundaries/boundary_module.h"

@@ -39,7 +39,8 @@
 //    passes a_wall = 0 (the term is kept, and tested, for accelerated motions to come).
 //    The ghost's density is the inverse Tait EOS rho_b = rho0 (1 + p_b / B)^(1/gamma), so the
 //    pressure pass returns p_b. Negative pressures are allowed (Marrone's ghosts carry the
-//    fluid's suction); p_b is floored at the pressure of rho = kGhostMinDensityRatio rho0
+//    fluid's suction; physics.wall_tension = "none" makes the force pass floor a fluid-wall
+//    pair's pressures at 0 instead, ghost.h); p_b is floored at the pressure of rho = kGhostMinDensityRatio rho0
 //    (0.8: p >= B (0.8^gamma - 1) = -0.79 B at gamma = 7), short of the EOS's limit p > -B
 //    where 1 + p / B loses its digits in float; a fluid that far in tension has left the
 //    physics' density band (run.density_band, default 0.3) anyway.

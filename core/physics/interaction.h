@@ -151,7 +151,11 @@ struct ForcePass {
       const Vec3 acc_before = acc;
 
       const real p_j = press[j];
-      real pterm = (p_i + p_j) / (rho_i * rho_j);
+      // A wall that takes its pressure from the fluid (mDBC, ghost) pushes and never pulls: in
+      // a fluid-wall pair the pressures are floored at 0 (rule wall_pressure_no_tension).
+      const bool no_tension = !fluid_j && p.rule.wall_pressure_no_tension;
+      real pterm = no_tension ? (rmax(p_i, real(0)) + rmax(p_j, real(0))) / (rho_i * rho_j)
+                              : (p_i + p_j) / (rho_i * rho_j);
       if constexpr (Kernel::has_tensile_correction) {
         const real tensile_j =
             (p_j > 0 ? p.tensile_coef_pos : p.tensile_coef_neg) * fabsf(p_j) / (rho_j * rho_j);

@@ -133,6 +133,7 @@ struct PhysicsSpec {
   double viscous_dt_relaxation = 1.0;     // lambda in dt_nu = h^2 / (lambda nu_max), before the CFL (DualSPHysics: 0.2; cases/README.md)
   double cfl = 0.2;
   std::string boundary = "dbc";
+  std::string wall_tension = "allow";     // "allow" or "none": fluid-wall pairs floor p at 0
   std::string mdbc_slip = "no-slip";      // mdbc only: "no-slip", "free-slip", "density" or "no-slip-viscous"
   InitialDensity initial_density = InitialDensity::hydrostatic;
 };

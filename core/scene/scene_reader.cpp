@@ -450,7 +450,7 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                  "still_water_height", "gamma", "viscosity", "artificial_alpha",
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
                  "integrator", "verlet_steps", "cfl", "boundary", "initial_density", "shear_rate",
-                 "viscous_form", "viscous_dt_relaxation", "mdbc_slip"});
+                 "viscous_form", "viscous_dt_relaxation", "mdbc_slip", "wall_tension"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
                                            {"cubic", KernelKind::cubic}};
   ph.kernel = opt_choice(p, "kernel", kernels).value_or(ph.kernel);
@@ -514,6 +514,8 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                                           {"free-slip", "free-slip"},
                                           {"density", "density"},
                                           {"no-slip-viscous", "no-slip-viscous"}};
+  static const Choices<std::string> tensions{{"allow", "allow"}, {"none", "none"}};
+  if (const auto wt = opt_choice(p, "wall_tension", tensions)) ph.wall_tension = *wt;
   if (const auto sl = opt_choice(p, "mdbc_slip", slips)) {
     if (ph.boundary == "ghost")
       fail(p.get("mdbc_slip"), p.key("mdbc_slip"),

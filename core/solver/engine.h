@@ -473,6 +473,7 @@ class Engine final : public EngineBase {
     p.tensile_coef_pos = real(0.01);
     p.tensile_coef_neg = real(0.2);
     p.rule = boundary_->pair_rule();
+    p.rule.wall_pressure_no_tension = !s_.wall_tension;
     p.law = s_.law;
     p.fda = s_.shear_rate == ShearRateKind::fda;
     p.constitutive = s_.viscous_form == ViscousForm::constitutive;

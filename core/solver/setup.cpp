@@ -122,6 +122,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.max_steps = scene.run.max_steps;
   s.domain = scene.domain;
   s.boundary = ph.boundary;
+  s.wall_tension = ph.wall_tension == "allow";
   s.boundary_options.slip = ph.mdbc_slip == "density"           ? 0
                             : ph.mdbc_slip == "free-slip"       ? 2
                             : ph.mdbc_slip == "no-slip-viscous" ? 3

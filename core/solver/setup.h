@@ -58,6 +58,7 @@ struct SolverSetup {
   ImposedMotion motion;
   std::string boundary = "dbc";
   BoundaryOptions boundary_options;
+  bool wall_tension = true;  // physics.wall_tension: walls may pull fluid (p < 0 in fluid-wall pairs)
   // mdbc: x_ghost - x_b per particle (index = particle id; zero for fluid), from
   // boundaries/normals (CGAL); empty for modules that need no ghost nodes.
   std::vector<std::array<float, 3>> ghost_offset;

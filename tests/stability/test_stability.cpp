@@ -1,5 +1,7 @@
 // Stability suite (ctest label `stability`, CPU, CI-affordable): hard cases must stay
-// numerically stable. Each case runs with Verlet and with Symplectic and asserts: the run
+// numerically stable. Each case runs with Verlet and with Symplectic, with DBC walls, and
+// with mDBC and ghost walls where they hold (the others are listed, disabled, below with what
+// goes wrong); each asserts: the run
 // completes (no NaN or Inf: the watchdog would stop it), fluid density within +-20 % of rho0
 // at every observation, no fluid particle through a wall (fluid stays inside the wall
 // surfaces), kinetic energy bounded by the initial potential energy of the fluid.
@@ -13,6 +15,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "tests/support/run_helpers.h"
 
@@ -28,17 +33,18 @@ struct StabilityCase {
 
 std::ostream& operator<<(std::ostream& os, const StabilityCase& c) { return os << c.name; }
 
-class Stability : public ::testing::TestWithParam<std::tuple<StabilityCase, std::string>> {};
+class Stability : public ::testing::TestWithParam<std::tuple<StabilityCase, std::string, std::string>> {};
 
 TEST_P(Stability, StaysBounded) {
-  const auto& [c, integrator] = GetParam();
+  const auto& [c, integrator, boundary] = GetParam();
   std::vector<std::string> sets = c.sets;
   sets.push_back("physics.integrator=" + integrator);
+  sets.push_back("physics.boundary=" + boundary);
   sets.push_back("output.snapshot_interval=0");
   sets.push_back("run.density_band=0.2");
   const Scene scene = read_scene(testing::case_path(c.file), sets);
   RunOptions opt;
-  opt.out_dir = testing::temp_dir(c.name + "_" + integrator);
+  opt.out_dir = testing::temp_dir(c.name + "_" + integrator + "_" + boundary);
   opt.backend = "cpu";
   opt.quiet = true;
   double max_dev = 0, max_ke = 0, pe = 0, min_z = 1e9, min_x = 1e9, max_x = -1e9;
@@ -57,9 +63,9 @@ TEST_P(Stability, StaysBounded) {
     max_ke = std::max(max_ke, testing::kinetic_energy(snap, s.mass_fluid));
     pe = double(nf) * s.mass_fluid * std::abs(s.gravity[2]) * c.column_height;
   }));
-  std::printf("%s/%s: %ld steps, max |rho/rho0 - 1| %.4f, fluid x in [%.4f, %.4f], min z %.4f, max KE %.3g J "
+  std::printf("%s/%s/%s: %ld steps, max |rho/rho0 - 1| %.4f, fluid x in [%.4f, %.4f], min z %.4f, max KE %.3g J "
               "(M g H %.3g J), out %lld\n",
-              c.name.c_str(), integrator.c_str(), r.steps, max_dev, min_x, max_x, min_z, max_ke, pe,
+              c.name.c_str(), integrator.c_str(), boundary.c_str(), r.steps, max_dev, min_x, max_x, min_z, max_ke, pe,
               static_cast<long long>(r.particles_out));
   ASSERT_TRUE(r.completed) << r.error;
   EXPECT_LT(max_dev, 0.2);
@@ -92,10 +98,70 @@ const StabilityCase kCases[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, Stability,
-                         ::testing::Combine(::testing::ValuesIn(kCases), ::testing::Values("verlet", "symplectic")),
+                         ::testing::Combine(::testing::ValuesIn(kCases), ::testing::Values("verlet", "symplectic"),
+                                            ::testing::Values("dbc")),
                          [](const auto& info) {
-                           return std::get<0>(info.param).name + "_" + std::get<1>(info.param);
+                           return std::get<0>(info.param).name + "_" + std::get<1>(info.param) + "_" +
+                                  std::get<2>(info.param);
                          });
+
+// The same cases with mDBC and ghost walls (issue 4: "each boundary module as they land").
+// Those that hold (measured on this project's CPU, 2026-12-13): the 20 s rest with both
+// modules, the 2 m/s gate with ghosts.
+std::string case_name(const ::testing::TestParamInfo<std::tuple<StabilityCase, std::string, std::string>>& info) {
+  return std::get<0>(info.param).name + "_" + std::get<1>(info.param) + "_" + std::get<2>(info.param);
+}
+using ModuleCase = std::tuple<StabilityCase, std::string, std::string>;
+bool holds(const ModuleCase& c) {  // the module cases that pass
+  const std::string& n = std::get<0>(c).name;
+  return n == "long_rest_20s" || (n == "fast_gate" && std::get<2>(c) == "ghost");
+}
+std::vector<ModuleCase> module_cases(bool passing) {
+  std::vector<ModuleCase> out;
+  for (const auto& c : kCases)
+    for (const char* integrator : {"verlet", "symplectic"})
+      for (const char* boundary : {"mdbc", "ghost"}) {
+        ModuleCase m{c, integrator, boundary};
+        if (holds(m) == passing) out.push_back(m);
+      }
+  return out;
+}
+INSTANTIATE_TEST_SUITE_P(Modules, Stability, ::testing::ValuesIn(module_cases(true)), case_name);
+// KNOWN TO FAIL (disabled, so the suite stays a regression gate; `--gtest_also_run_disabled_tests
+// --gtest_filter='DISABLED_ModulesKnownToFail/*'` runs them). mDBC and ghost walls have no
+// repulsion of their own, and with the default physics.wall_tension = "allow" a wall carries
+// the fluid's tension (p < 0), so thin fast jets and splashes are drawn into the walls:
+//   fast_gate mDBC: 0.5 dp into the left wall; gate_in_contact mDBC: 2.6 dp into the bed
+//   (Verlet: density below 0.8 rho0 at 0.085 s), ghost: 0.3 dp (Verlet: density band at
+//   0.05 s); coarse_dp10mm mDBC 3.5 dp, ghost 4.9 dp into the bed; corner_impact: 0.5-1 dp
+//   into the side walls, mDBC Symplectic 14 particles through the bed and out of the domain.
+// With physics.wall_tension = "none" (pressures floored at 0 in fluid-wall pairs) the bed
+// leaks shrink to 0-0.1 dp, but fluid in tension next to a wall is no longer held: the
+// density watchdog stops gate_in_contact and coarse_dp10mm with mDBC (below 0.8 rho0 in the
+// jet under the gate), and corner_impact mDBC Symplectic still loses 6 particles.
+INSTANTIATE_TEST_SUITE_P(DISABLED_ModulesKnownToFail, Stability, ::testing::ValuesIn(module_cases(false)), case_name);
+
+// physics.wall_tension = "none": the coarse 2D gate (dp = 10 mm) with ghost walls, whose jet
+// under the gate went 4.9 dp into the bed with the default "allow", stays within 0.2 dp of
+// the bed's surface (measured 0.04-0.1 dp), density band 0.3 (the default).
+TEST(WallTension, NoneKeepsTheCoarseGateJetOutOfTheBed) {
+  const Scene scene = read_scene(testing::case_path("gate2d_water.toml"),
+                                 {"run.dp=0.01", "run.t_end=0.6", "output.snapshot_interval=0",
+                                  "physics.boundary=ghost", "physics.wall_tension=none"});
+  RunOptions opt;
+  opt.out_dir = testing::temp_dir("wall_tension_none_ghost");
+  opt.backend = "cpu";
+  opt.quiet = true;
+  double min_z = 1e9;
+  const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup&) {
+    const HostSnapshot snap = e.snapshot();
+    for (std::size_t i = 0; i < snap.size(); ++i)
+      if (snap.code[i] == kFluid) min_z = std::min(min_z, double(snap.position[i].z));
+  }));
+  ASSERT_TRUE(r.completed) << r.error;
+  std::printf("coarse gate, ghost, wall_tension none: lowest fluid z %.5f m (%.3f dp)\n", min_z, min_z / 0.01);
+  EXPECT_GT(min_z, -0.2 * 0.01);
+}
 
 // --- Rheology: a gel block on a tray (cases/block2d_carbopol.toml), 0.1 s ---------------
 // The law's table replaces the case's [[material]] (a --set cannot remove the yield stress
