@@ -24,7 +24,7 @@
 //                 no-slip mirror in the continuity term makes a tangential velocity look like
 //                 compression at a wall; in a 3D hydrostatic tank (cases/hydrostatic3d.toml)
 //                 fluid then creeps into the vertical edges and the bed pressure drifts 5 %
-//                 low by t = 1 s, where free-slip stays within 0.3 % (validation/boundaries.md).
+//                 low by t = 1 s, where this mode stays within 1.4 % (validation/boundaries.md).
 // A boundary particle without a ghost (g = 0: no wetted surface) keeps its DBC state.
 #pragma once
 
