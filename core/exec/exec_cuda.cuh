@@ -62,9 +62,10 @@ struct CudaExec {
   static constexpr int cell_reach = 1;
   static constexpr const char* name = "cuda";
   static constexpr int block_size = 128;
-  // The per-step neighbour list (neighbour_list.h): on by default on the GPU, where the
-  // threads of a warp would otherwise pay the pair cost for most cell-grid candidates.
-  static constexpr bool neighbour_list_default = true;
+  // The per-step neighbour list (neighbour_list.h): off by default. Measured on an H100
+  // (validation/results/gpu-h100-2026-12-13): no gain at 107 k particles (1.030 against
+  // 1.042 ms per step) and 23 % slower at 1 M (8.70 against 6.72 ms), at 10x the memory.
+  static constexpr bool neighbour_list_default = false;
 
   template <class F>
   static void for_each(std::int64_t n, F f) {

@@ -21,7 +21,7 @@ namespace breach {
 // (on for CUDA, off for the CPU), or forced on or off (scene key run.neighbour_list).
 enum class NeighbourListMode { automatic, on, off };
 inline constexpr bool kCpuNeighbourListDefault = false;   // CpuExec::neighbour_list_default
-inline constexpr bool kCudaNeighbourListDefault = true;   // CudaExec::neighbour_list_default
+inline constexpr bool kCudaNeighbourListDefault = false;  // CudaExec::neighbour_list_default
 
 struct SolverSetup {
   int dim = 3;
