@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/exec/hd.h"
+#include "core/neighbours/cell_grid.h"
 
 namespace breach {
 
@@ -26,6 +27,7 @@ namespace detail {
 #endif
 inline constexpr int kBlockSize = 128;
 inline constexpr int kMinBlocksPerSm = BREACH_CUDA_MIN_BLOCKS_PER_SM;
+static_assert(kBlockSize == kNeighbourBatchThreads, "the neighbour batch (cell_grid.h) has one shared-memory column per thread of a block");
 template <class F>
 __global__ void __launch_bounds__(kBlockSize, kMinBlocksPerSm) for_each_kernel(int n, F f) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;

@@ -53,54 +53,140 @@ BREACH_HD Vec3 wrap_separation(const GridView& g, Vec3 d) {
 
 enum class NeighbourPart : int { fluid = 0, boundary = 1 };
 
+// The candidate ranges of one query: for each row (dz, dy) of cells around the query's cell,
+// the cells cx-reach..cx+reach along x, which are one contiguous range of sorted particles
+// (non-periodic x) or 2 reach + 1 single cells (periodic x). Range q of count() gives
+// [begin, end), empty for a row outside a non-periodic domain.
+struct CandidateRanges {
+  const std::uint32_t* cell_start;
+  int cx, cy, cz, nx, ny, nz, reach, periodic_x, periodic_y, periodic_z;
+  int y_lo, y_n, z_lo, z_n, x_n;  // first dy, dz and rows along y, z; ranges per row
+
+  BREACH_HD CandidateRanges(const GridView& g, NeighbourPart part, Vec3 x)
+      : cell_start(g.cell_start + (part == NeighbourPart::boundary ? g.n_cells : 0u)),
+        cx(cell_coord(x.x, g.origin.x, g.inv_cell.x, g.nx)),
+        cy(cell_coord(x.y, g.origin.y, g.inv_cell.y, g.ny)),
+        cz(cell_coord(x.z, g.origin.z, g.inv_cell.z, g.nz)),
+        nx(g.nx), ny(g.ny), nz(g.nz), reach(g.reach),
+        periodic_x(g.periodic_x), periodic_y(g.periodic_y), periodic_z(g.periodic_z),
+        y_lo(g.ny > 1 ? -g.reach : 0), y_n(g.ny > 1 ? 2 * g.reach + 1 : 1),
+        z_lo(g.nz > 1 ? -g.reach : 0), z_n(g.nz > 1 ? 2 * g.reach + 1 : 1), x_n(g.periodic_x ? 2 * g.reach + 1 : 1) {}
+
+  BREACH_HD int count() const { return z_n * y_n * x_n; }
+
+  BREACH_HD void range(int q, std::uint32_t& begin, std::uint32_t& end) const {
+    const int r = q % x_n;
+    const int dy = (q / x_n) % y_n + y_lo;
+    const int dz = q / (x_n * y_n) + z_lo;
+    int z = cz + dz, y = cy + dy;
+    begin = end = 0;
+    if (z < 0 || z >= nz) {
+      if (!periodic_z) return;
+      z = ((z % nz) + nz) % nz;
+    }
+    if (y < 0 || y >= ny) {
+      if (!periodic_y) return;
+      y = ((y % ny) + ny) % ny;
+    }
+    const int row = (z * ny + y) * nx;
+    int x0, x1;
+    if (!periodic_x) {
+      x0 = cx - reach > 0 ? cx - reach : 0;
+      x1 = cx + reach < nx - 1 ? cx + reach : nx - 1;
+    } else {
+      x0 = x1 = (((cx + r - reach) % nx) + nx) % nx;
+    }
+    begin = cell_start[row + x0];
+    end = cell_start[row + x1 + 1];
+  }
+};
+
+// The candidate test of every query: r_ij = x - x_j (minimum image on periodic axes) within
+// the support and not the particle itself.
+BREACH_HD bool candidate_in_support(const GridView& g, const Real4* positions, Vec3 x, std::uint32_t j, Vec3& d,
+                                    real& r2) {
+  const Real4 pj = positions[j];
+  d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
+  if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
+  r2 = norm2(d);
+  return r2 <= g.support2 && r2 >= real(1e-18);
+}
+
 // Calls f(j, r_ij, r2) for every particle j of one part (fluid or boundary) with
-// 1e-18 <= |r_ij|^2 <= (2h)^2, where r_ij = x - x_j. `positions` are the sorted particle
-// positions (w = code).
+// 1e-18 <= |r_ij|^2 <= (2h)^2, where r_ij = x - x_j, candidate by candidate (ranges in order,
+// j ascending in each). `positions` are the sorted particle positions (w = code).
+template <class F>
+BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
+                                         F&& f) {
+  const CandidateRanges c(g, part, x);
+  const int n_ranges = c.count();
+  for (int q = 0; q < n_ranges; ++q) {
+    std::uint32_t begin, end;
+    c.range(q, begin, end);
+    for (std::uint32_t j = begin; j < end; ++j) {
+      Vec3 d;
+      real r2;
+      if (candidate_in_support(g, positions, x, j, d, r2)) f(static_cast<int>(j), d, r2);
+    }
+  }
+}
+
+// The same calls in the same order, in batches: the thread first collects up to K
+// neighbours into `batch` (candidate tests only), then calls f on them. Why (GPU): the 32
+// threads of a warp walk different candidates in lockstep, and about 1 candidate in 3.7
+// passes the test (cells of h), so in the direct walk some thread of the warp almost always
+// has its candidate inside and the whole warp pays for f on nearly every candidate (Nsight:
+// ~75 instructions per candidate, about the cost of f). Batched, f runs about once per true
+// neighbour. The batch is K words per thread (on the GPU a column of shared memory, so the
+// threads of a warp write and read different banks).
+template <int K, class F>
+BREACH_HD void for_each_neighbour_batched(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
+                                          std::uint32_t* batch, int batch_stride, F&& f) {
+  const CandidateRanges c(g, part, x);
+  const int n_ranges = c.count();
+  int q = 0;
+  std::uint32_t j = 0, end = 0;
+  for (;;) {
+    int n = 0;
+    while (n < K) {
+      while (j >= end && q < n_ranges) c.range(q++, j, end);
+      if (j >= end) break;  // every range walked
+      Vec3 d;
+      real r2;
+      if (candidate_in_support(g, positions, x, j, d, r2)) batch[n++ * batch_stride] = j;
+      ++j;
+    }
+    for (int m = 0; m < n; ++m) {
+      const std::uint32_t jm = batch[m * batch_stride];
+      Vec3 d;
+      real r2;
+      candidate_in_support(g, positions, x, jm, d, r2);
+      f(static_cast<int>(jm), d, r2);
+    }
+    if (n < K) return;
+  }
+}
+
+// Threads per block of every kernel that queries neighbours (exec_cuda.cuh checks it): the
+// batch's shared-memory columns are indexed by threadIdx.x.
+inline constexpr int kNeighbourBatchThreads = 128;
+// Neighbours per batch in CUDA kernels; 0 walks candidate by candidate (for comparison).
+#ifndef BREACH_CUDA_NEIGHBOUR_BATCH
+#define BREACH_CUDA_NEIGHBOUR_BATCH 16
+#endif
+
+// Calls f(j, r_ij, r2) for every particle j of one part with 1e-18 <= |r_ij|^2 <= (2h)^2, in
+// the same order on both backends: directly on the CPU, batched in CUDA kernels.
 template <class F>
 BREACH_HD void for_each_neighbour_in(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
                                      F&& f) {
-  const std::uint32_t* cell_start = g.cell_start + (part == NeighbourPart::boundary ? g.n_cells : 0u);
-  const int cx = cell_coord(x.x, g.origin.x, g.inv_cell.x, g.nx);
-  const int cy = cell_coord(x.y, g.origin.y, g.inv_cell.y, g.ny);
-  const int cz = cell_coord(x.z, g.origin.z, g.inv_cell.z, g.nz);
-  const int y_lo = g.ny > 1 ? -g.reach : 0, y_hi = g.ny > 1 ? g.reach : 0;
-  const int z_lo = g.nz > 1 ? -g.reach : 0, z_hi = g.nz > 1 ? g.reach : 0;
-  for (int dz = z_lo; dz <= z_hi; ++dz) {
-    int z = cz + dz;
-    if (z < 0 || z >= g.nz) {
-      if (!g.periodic_z) continue;
-      z = ((z % g.nz) + g.nz) % g.nz;
-    }
-    for (int dy = y_lo; dy <= y_hi; ++dy) {
-      int y = cy + dy;
-      if (y < 0 || y >= g.ny) {
-        if (!g.periodic_y) continue;
-        y = ((y % g.ny) + g.ny) % g.ny;
-      }
-      const int row = (z * g.ny + y) * g.nx;
-      // Non-periodic x: the cells cx-reach..cx+reach are one contiguous range of particles.
-      // Periodic x: visit them one by one with wrapped indices.
-      const int n_ranges = g.periodic_x ? 2 * g.reach + 1 : 1;
-      for (int r = 0; r < n_ranges; ++r) {
-        int x0, x1;
-        if (!g.periodic_x) {
-          x0 = cx - g.reach > 0 ? cx - g.reach : 0;
-          x1 = cx + g.reach < g.nx - 1 ? cx + g.reach : g.nx - 1;
-        } else {
-          x0 = x1 = (((cx + r - g.reach) % g.nx) + g.nx) % g.nx;
-        }
-        const std::uint32_t begin = cell_start[row + x0];
-        const std::uint32_t end = cell_start[row + x1 + 1];
-        for (std::uint32_t j = begin; j < end; ++j) {
-          const Real4 pj = positions[j];
-          Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
-          if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
-          const real r2 = norm2(d);
-          if (r2 <= g.support2 && r2 >= real(1e-18)) f(static_cast<int>(j), d, r2);
-        }
-      }
-    }
-  }
+#if defined(__CUDA_ARCH__) && BREACH_CUDA_NEIGHBOUR_BATCH > 0
+  __shared__ std::uint32_t batch[BREACH_CUDA_NEIGHBOUR_BATCH * kNeighbourBatchThreads];
+  for_each_neighbour_batched<BREACH_CUDA_NEIGHBOUR_BATCH>(g, part, positions, x, batch + threadIdx.x,
+                                                          kNeighbourBatchThreads, f);
+#else
+  for_each_neighbour_direct(g, part, positions, x, f);
+#endif
 }
 
 // Every neighbour, fluid first, then boundary particles.

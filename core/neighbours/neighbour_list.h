@@ -64,9 +64,9 @@ struct BuildNeighbourList {
       if (k < capacity) index[std::size_t(k) * stride + std::uint32_t(i)] = static_cast<std::uint32_t>(j);
       ++k;
     };
-    for_each_neighbour_in(g, NeighbourPart::fluid, pos, xyz(pi), add);
+    for_each_neighbour_direct(g, NeighbourPart::fluid, pos, xyz(pi), add);
     const std::uint32_t n_fluid = k;
-    if (is_fluid(c) || boundary_pairs) for_each_neighbour_in(g, NeighbourPart::boundary, pos, xyz(pi), add);
+    if (is_fluid(c) || boundary_pairs) for_each_neighbour_direct(g, NeighbourPart::boundary, pos, xyz(pi), add);
     count[i] = (k > capacity || k > 0xFFFFu) ? kListOverflow : (n_fluid | (k << 16));
   }
 };

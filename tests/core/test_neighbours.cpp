@@ -82,6 +82,35 @@ void check_against_brute_force(const Case& c) {
     });
     for (int j : expect)
       if (is_fluid(code_of(sorted[j]))) EXPECT_TRUE(fluid_found.count(j)) << "fluid neighbour " << j << " missed";
+    // The batched walk of CUDA kernels (cell_grid.h) makes the same calls in the same order,
+    // for batches smaller than, about and larger than a neighbourhood.
+    for (NeighbourPart part : {NeighbourPart::fluid, NeighbourPart::boundary}) {
+      struct Call {
+        int j;
+        Vec3 r;
+        real r2;
+      };
+      std::vector<Call> direct;
+      for_each_neighbour_direct(g, part, sorted.data(), xyz(sorted[i]),
+                                [&](int j, Vec3 r, real r2) { direct.push_back({j, r, r2}); });
+      auto same_as_direct = [&](auto batched_walk, const char* what) {
+        std::vector<Call> batched;
+        batched_walk([&](int j, Vec3 r, real r2) { batched.push_back({j, r, r2}); });
+        ASSERT_EQ(batched.size(), direct.size()) << what << ", particle " << i;
+        for (std::size_t k = 0; k < direct.size(); ++k) {
+          EXPECT_EQ(batched[k].j, direct[k].j) << what;
+          EXPECT_EQ(batched[k].r2, direct[k].r2) << what;
+          EXPECT_EQ(batched[k].r.x, direct[k].r.x) << what;
+        }
+      };
+      std::uint32_t batch[2 * 64];
+      same_as_direct([&](auto f) { for_each_neighbour_batched<3>(g, part, sorted.data(), xyz(sorted[i]), batch, 2, f); },
+                     "batch of 3");
+      same_as_direct([&](auto f) { for_each_neighbour_batched<16>(g, part, sorted.data(), xyz(sorted[i]), batch, 1, f); },
+                     "batch of 16");
+      same_as_direct([&](auto f) { for_each_neighbour_batched<64>(g, part, sorted.data(), xyz(sorted[i]), batch, 2, f); },
+                     "batch of 64");
+    }
     pairs += long(found.size());
   }
   EXPECT_GT(pairs, n);  // the test exercised real neighbour sets
