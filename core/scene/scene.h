@@ -128,6 +128,9 @@ struct PhysicsSpec {
   double density_diffusion_delta = 0.1;
   IntegratorKind integrator = IntegratorKind::symplectic;
   int verlet_steps = 40;
+  // Robert-Asselin coefficient of the Verlet leapfrog; unset: 0.1 with mdbc or ghost walls,
+  // 0 (DualSPHysics' scheme) with dbc. cases/README.md.
+  std::optional<double> verlet_filter;
   ShearRateKind shear_rate = ShearRateKind::sph;  // non-Newtonian only
   ViscousForm viscous_form = ViscousForm::morris;  // non-Newtonian only
   double viscous_dt_relaxation = 1.0;     // lambda in dt_nu = h^2 / (lambda nu_max), before the CFL (DualSPHysics: 0.2; cases/README.md)

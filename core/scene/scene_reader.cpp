@@ -449,7 +449,7 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
   check_keys(p, {"kernel", "coefh", "hdp", "gravity", "coefsound", "speed_of_sound",
                  "still_water_height", "gamma", "viscosity", "artificial_alpha",
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
-                 "integrator", "verlet_steps", "cfl", "boundary", "initial_density", "shear_rate",
+                 "integrator", "verlet_steps", "verlet_filter", "cfl", "boundary", "initial_density", "shear_rate",
                  "viscous_form", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
                  "wall_contact", "wall_contact_distance"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
@@ -498,6 +498,11 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                                             {"symplectic", IntegratorKind::symplectic}};
   ph.integrator = opt_choice(p, "integrator", ints).value_or(ph.integrator);
   ph.verlet_steps = opt_int(p, "verlet_steps", 1).value_or(ph.verlet_steps);
+  if (const toml::node* n = p.get("verlet_filter")) {
+    const double v = number_of(*n, p.key("verlet_filter"), Range::any, "");
+    if (!(v >= 0 && v <= 0.5)) fail(n, p.key("verlet_filter"), "expected a number in [0, 0.5], got " + repr(*n));
+    ph.verlet_filter = v;
+  }
 
   if (const toml::node* n = p.get("cfl")) {
     const double v = number_of(*n, p.key("cfl"), Range::any, "");

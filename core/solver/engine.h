@@ -241,7 +241,7 @@ class Engine final : public EngineBase {
       // RheologyStability). DualSPHysics' Verlet has no such switch.
       const bool euler = verlet_counter_ >= s_.verlet_steps || r.dt_viscous;
       if (euler) verlet_counter_ = 0;
-      VerletUpdate u{coefficients(dt), euler, pos_.data(), vel_rho_.data(), vel_rho_prev_.data(),
+      VerletUpdate u{coefficients(dt), euler, real(s_.verlet_filter), pos_.data(), vel_rho_.data(), vel_rho_prev_.data(),
                      ace_drho_.data()};
       Exec::for_each(n_, u);
       wall_contact(u.c);

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "boundaries/normals/normals.h"
 #include "rheology/registry.h"
 
@@ -31,6 +33,7 @@ std::vector<std::string> SolverSetup::active_effects() const {
                                   : std::string()));
   if (!wall_tension) e.push_back("wall_tension:none");
   if (wall_contact_distance > 0) e.push_back("wall_contact:clamp");
+  if (verlet_filter > 0) e.push_back(fmt::format("verlet_filter:{:g}", verlet_filter));
   if (kernel == KernelKind::cubic) e.push_back("tensile_correction");
   if (motion.size() > 0) e.push_back("imposed_motion:" + std::to_string(motion.size()));
   for (int a = 0; a < 3; ++a)
@@ -137,6 +140,14 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
       throw std::invalid_argument("physics.wall_contact = 'clamp' needs the wall normals of boundary = 'mdbc' or 'ghost'");
     s.wall_contact_distance = contact == "clamp" ? ph.wall_contact_distance * scene.run.dp : 0.0;
   }
+  // Verlet's leapfrog with mDBC or ghost walls: the density diffusion, which these walls let
+  // act next to them (DBC cancels it there), feeds the leapfrog's two-level mode; between
+  // DualSPHysics' Euler steps (every 40) it grew to a blow-up in 5 stability cases
+  // (tests/stability). The Robert-Asselin filter damps it; DBC keeps DualSPHysics' scheme.
+  s.verlet_filter = s.integrator != IntegratorKind::verlet ? 0.0
+                    : ph.verlet_filter                     ? *ph.verlet_filter
+                    : has_normals                          ? 0.1
+                                                           : 0.0;
   if (has_normals) {
     const WallNormals wn = compute_wall_normals(scene, particles);
     s.ghost_offset.resize(particles.size());

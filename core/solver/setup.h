@@ -49,6 +49,7 @@ struct SolverSetup {
   IntegratorKind integrator = IntegratorKind::symplectic;
   InitialDensity initial_density = InitialDensity::hydrostatic;
   int verlet_steps = 40;
+  double verlet_filter = 0;
   double cfl = 0.2;
   double dt_min = 0;
   std::optional<double> dt_fixed;

@@ -71,6 +71,7 @@ BREACH_HD void move_boundary(const StepCoefficients& c, code_t code, Real4& p, R
 struct VerletUpdate {
   StepCoefficients c;
   bool euler;
+  real filter;          // Robert-Asselin coefficient gamma (physics.verlet_filter; 0: none)
   Real4* pos;
   Real4* vel_rho;       // in: level n; out: level n+1
   Real4* vel_rho_prev;  // in: level n-1; out: level n
@@ -104,7 +105,16 @@ struct VerletUpdate {
       move_boundary(c, code, p, out);
       if (is_body(code)) apply_domain(c.domain, p, out);  // fixed walls never move
     }
-    vel_rho_prev[i] = v;
+    // The Robert-Asselin filter (Robert 1966, Asselin 1972) on a leapfrog step: the level n
+    // kept for the next step is v + gamma (v(n+1) - 2 v + v(n-1)), which damps the two-level
+    // (computational) mode by 1 - 2 gamma per step and leaves the physical one to O(gamma dt).
+    // That mode is what a diffusion term (the density diffusion, a viscosity) feeds in a
+    // leapfrog; DualSPHysics damps it only by the Euler step every verlet_steps steps.
+    Real4 keep = v;
+    if (filter > 0 && !euler && is_fluid(code))
+      keep = Real4{v.x + filter * (out.x - real(2) * v.x + vp.x), v.y + filter * (out.y - real(2) * v.y + vp.y),
+                   v.z + filter * (out.z - real(2) * v.z + vp.z), v.w + filter * (out.w - real(2) * v.w + vp.w)};
+    vel_rho_prev[i] = keep;
     vel_rho[i] = out;
     pos[i] = p;
   }

@@ -113,43 +113,48 @@ INSTANTIATE_TEST_SUITE_P(Cases, Stability,
                          });
 
 // The same cases with mDBC and ghost walls (issue 4: "each boundary module as they land"),
-// with their default no-penetration clamp (physics.wall_contact = "clamp",
-// boundaries/contact/wall_contact.h). Those that hold (measured on this project's CPU,
-// 2026-12-13): every case with Symplectic; with Verlet the 2 m/s gate, the 20 s rest, and
-// the coarse gate with ghosts.
+// with their defaults: the no-penetration clamp (physics.wall_contact = "clamp",
+// boundaries/contact/wall_contact.h) and, with Verlet, the Robert-Asselin filter
+// (physics.verlet_filter = 0.1). All hold, with both integrators.
+// Without the filter (DualSPHysics' Verlet, session 5) five Verlet cases were stopped by the
+// density watchdog with fluid stretched below 0.8 rho0: gate_in_contact mDBC at 0.040 s and
+// ghost at 0.033 s (next to the gate's lower edge as it lifts off the bed), coarse_dp10mm
+// mDBC at 0.44 s, corner_impact mDBC at 0.44 s and ghost at 1.04 s. Each held with
+// density_diffusion = "none", or with an Euler step every 10 or 20 steps instead of 40: the
+// density diffusion, which these walls let act next to them, fed the leapfrog's two-level
+// mode between Euler steps. VerletFilter below keeps one of them as a regression check.
+// Before the clamp (session 4) mDBC and ghost walls let thin fast jets in through the bed,
+// 3.5 and 4.9 dp on coarse_dp10mm, and mDBC lost 14 particles through the bed in
+// corner_impact.
 std::string case_name(const ::testing::TestParamInfo<std::tuple<StabilityCase, std::string, std::string>>& info) {
   return std::get<0>(info.param).name + "_" + std::get<1>(info.param) + "_" + std::get<2>(info.param);
 }
-using ModuleCase = std::tuple<StabilityCase, std::string, std::string>;
-bool holds(const ModuleCase& c) {  // the module cases that pass
-  const std::string& n = std::get<0>(c).name;
-  if (std::get<1>(c) == "symplectic") return true;
-  return n == "long_rest_20s" || n == "fast_gate" || (n == "coarse_dp10mm" && std::get<2>(c) == "ghost");
+INSTANTIATE_TEST_SUITE_P(Modules, Stability,
+                         ::testing::Combine(::testing::ValuesIn(kCases), ::testing::Values("verlet", "symplectic"),
+                                            ::testing::Values("mdbc", "ghost")),
+                         case_name);
+
+// The filter is what holds the Verlet cases: without it (verlet_filter = 0, DualSPHysics'
+// scheme) the gate starting in contact with mDBC walls is stopped by the density watchdog
+// (tension) within 0.1 s; with the default it runs to its end.
+TEST(VerletFilter, HoldsTheGateInContactWithMdbcWalls) {
+  auto run_with = [](const char* filter) {
+    std::vector<std::string> sets = {"run.dp=0.008", "run.t_end=0.1", "wall.1.min=[0.2928,0,0]",
+                                     "wall.1.max=[0.3168,0,0.3]", "physics.integrator=verlet",
+                                     "physics.boundary=mdbc", "output.snapshot_interval=0", "run.density_band=0.2"};
+    if (filter) sets.push_back(std::string("physics.verlet_filter=") + filter);
+    RunOptions opt;
+    opt.out_dir = testing::temp_dir(std::string("verlet_filter_") + (filter ? filter : "default"));
+    opt.backend = "cpu";
+    opt.quiet = true;
+    return run_scene(read_scene(testing::case_path("gate2d_water.toml"), sets), opt);
+  };
+  const RunResult without = run_with("0");
+  EXPECT_FALSE(without.completed) << "DualSPHysics' Verlet held this case: is the filter still needed?";
+  EXPECT_NE(without.error.find("tension"), std::string::npos) << without.error;
+  const RunResult with = run_with(nullptr);
+  EXPECT_TRUE(with.completed) << with.error;
 }
-std::vector<ModuleCase> module_cases(bool passing) {
-  std::vector<ModuleCase> out;
-  for (const auto& c : kCases)
-    for (const char* integrator : {"verlet", "symplectic"})
-      for (const char* boundary : {"mdbc", "ghost"}) {
-        ModuleCase m{c, integrator, boundary};
-        if (holds(m) == passing) out.push_back(m);
-      }
-  return out;
-}
-INSTANTIATE_TEST_SUITE_P(Modules, Stability, ::testing::ValuesIn(module_cases(true)), case_name);
-// KNOWN TO FAIL (disabled, so the suite stays a regression gate; `--gtest_also_run_disabled_tests
-// --gtest_filter='DISABLED_ModulesKnownToFail/*'` runs them): five Verlet cases, each stopped
-// by the density watchdog with fluid stretched below 0.8 rho0 (tension), none by a particle
-// through a wall:
-//   gate_in_contact mDBC at 0.040 s, ghost at 0.033 s (next to the gate's lower edge, as it
-//   lifts off the column); coarse_dp10mm mDBC at 0.44 s (in the jet on the bed);
-//   corner_impact mDBC at 0.44 s (fluid leaving the left wall as the column falls), ghost
-//   at 1.04 s (the left bottom corner).
-// Before the clamp (session 4) mDBC and ghost walls let thin fast jets in through the bed,
-// 3.5 and 4.9 dp on coarse_dp10mm, and mDBC lost 14 particles through the bed in
-// corner_impact; physics.wall_tension = "none" shrank the leaks to 0.1 dp but made the
-// Verlet cases above fail sooner (gate_in_contact mDBC at 0.022 s), and does so still.
-INSTANTIATE_TEST_SUITE_P(DISABLED_ModulesKnownToFail, Stability, ::testing::ValuesIn(module_cases(false)), case_name);
 
 // physics.wall_tension = "none": the coarse 2D gate (dp = 10 mm) with ghost walls, whose jet
 // under the gate went 4.9 dp into the bed with the default "allow", stays within 0.2 dp of
