@@ -21,6 +21,8 @@ run() {  # name scene module [--set ...]
   local mod=(--set physics.boundary="$module")
   # mdbc_nsv: mDBC with free-slip velocities in the inviscid terms, no-slip in the viscous ones
   [ "$module" = mdbc_nsv ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip-viscous)
+  # mdbc_wall: the wall's velocity in the inviscid terms, no-slip in the viscous ones (DualSPHysics 5.4)
+  [ "$module" = mdbc_wall ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip-wall)
   "$B" run "cases/$scene.toml" --backend "$BACKEND" --out "$R/$name" "${mod[@]}" "$@" 2>&1 | tail -n 2
 }
 MODULES=${MODULES:-dbc mdbc mdbc_nsv ghost}
@@ -32,7 +34,7 @@ for m in $MODULES; do
   run poiseuille_$m poiseuille2d_newtonian $m --set output.snapshot_interval=1.5
 done
 args() { for m in $MODULES; do printf '%s ' "$m=$R/$1_$m"; done; }
-label() { case $1 in dbc) echo DBC ;; mdbc) echo mDBC ;; mdbc_nsv) echo mDBC-nsv ;; *) echo "$1" ;; esac; }
+label() { case $1 in dbc) echo DBC ;; mdbc) echo mDBC ;; mdbc_nsv) echo mDBC-nsv ;; mdbc_wall) echo mDBC-wall ;; *) echo "$1" ;; esac; }
 ${PYTHON:-python3} validation/scripts/boundary_report.py --out "$OUT" --gate $(args gate) \
   --slump $(args slump) --hydro $(args hydro) --hydro3d $(args hydro3d) > /dev/null
 ${PYTHON:-python3} validation/scripts/poiseuille_report.py --out "$OUT" \

@@ -26,11 +26,11 @@ class ModifiedDynamicBoundary final : public BoundaryModule {
     BoundaryPairRule r{false, true, o_.slip == int(MdbcSlip::density)};
     // no-slip-viscous: free-slip velocities for the inviscid terms, no-slip ones in the
     // viscous velocity field for the viscous terms (mdbc_pass.h)
-    r.viscous_velocity_field = o_.slip == int(MdbcSlip::no_slip_viscous);
+    r.viscous_velocity_field = mdbc_viscous_field(o_.slip);
     return r;
   }
   std::size_t bytes_per_boundary_particle() const override {  // ghost offset (+ no-slip velocity)
-    return o_.slip == int(MdbcSlip::no_slip_viscous) ? 32 : 16;
+    return mdbc_viscous_field(o_.slip) ? 32 : 16;
   }
   BoundaryPrepareKind prepare_kind() const override { return BoundaryPrepareKind::ghost_nodes; }
   BoundaryOptions options() const override { return o_; }

@@ -25,6 +25,9 @@
 //                 compression at a wall; in a 3D hydrostatic tank (cases/hydrostatic3d.toml)
 //                 fluid then creeps into the vertical edges and the bed pressure drifts 5 %
 //                 low by t = 1 s, where this mode stays within 1.4 % (validation/boundaries.md).
+//      no-slip-wall  the wall's own velocity v_wall in the inviscid terms and the no-slip
+//                 2 v_wall - v_g in the viscous ones: DualSPHysics 5.4's mDBC (PHYSICS.md 7.2,
+//                 "continuity uses v_i - v_wall for boundary neighbours").
 // A boundary particle without a ghost (g = 0: no wetted surface) keeps its DBC state.
 #pragma once
 
@@ -35,7 +38,12 @@
 
 namespace breach {
 
-enum class MdbcSlip : int { density = 0, no_slip = 1, free_slip = 2, no_slip_viscous = 3 };
+enum class MdbcSlip : int { density = 0, no_slip = 1, free_slip = 2, no_slip_viscous = 3, no_slip_wall = 4 };
+
+// The modes whose viscous terms read the engine's viscous velocity field.
+BREACH_HD bool mdbc_viscous_field(int slip) {
+  return slip == int(MdbcSlip::no_slip_viscous) || slip == int(MdbcSlip::no_slip_wall);
+}
 
 template <class Kernel>
 struct MdbcPass {
@@ -89,6 +97,11 @@ struct MdbcPass {
     Vec3 vb = v_wall;
     if (slip == int(MdbcSlip::no_slip)) {
       vb = real(2) * v_wall - vg;
+    } else if (slip == int(MdbcSlip::no_slip_wall)) {
+      if (viscous_velocity) {
+        const Vec3 v_ns = real(2) * v_wall - vg;
+        viscous_velocity[i] = Real4{v_ns.x, v_ns.y, v_ns.z, 0};
+      }
     } else if (slip == int(MdbcSlip::free_slip) || slip == int(MdbcSlip::no_slip_viscous)) {
       const real gl = sqrtf(g4.x * g4.x + g4.y * g4.y + g4.z * g4.z);
       const Vec3 nrm = (real(1) / gl) * Vec3{g4.x, g4.y, g4.z};

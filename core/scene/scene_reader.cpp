@@ -519,7 +519,8 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
   static const Choices<std::string> slips{{"no-slip", "no-slip"},
                                           {"free-slip", "free-slip"},
                                           {"density", "density"},
-                                          {"no-slip-viscous", "no-slip-viscous"}};
+                                          {"no-slip-viscous", "no-slip-viscous"},
+                                          {"no-slip-wall", "no-slip-wall"}};
   static const Choices<std::string> tensions{{"allow", "allow"}, {"none", "none"}};
   if (const auto wt = opt_choice(p, "wall_tension", tensions)) ph.wall_tension = *wt;
   static const Choices<std::string> contacts{{"clamp", "clamp"}, {"none", "none"}};

@@ -29,6 +29,7 @@ std::vector<std::string> SolverSetup::active_effects() const {
               (boundary == "mdbc" ? std::string(boundary_options.slip == 0   ? "(density)"
                                                 : boundary_options.slip == 2 ? "(free-slip)"
                                                 : boundary_options.slip == 3 ? "(no-slip-viscous)"
+                                                : boundary_options.slip == 4 ? "(no-slip-wall)"
                                                                              : "(no-slip)")
                                   : std::string()));
   if (!wall_tension) e.push_back("wall_tension:none");
@@ -132,6 +133,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.boundary_options.slip = ph.mdbc_slip == "density"           ? 0
                             : ph.mdbc_slip == "free-slip"       ? 2
                             : ph.mdbc_slip == "no-slip-viscous" ? 3
+                            : ph.mdbc_slip == "no-slip-wall"    ? 4
                                                                 : 1;
   const bool has_normals = uses_ghost_offsets(make_boundary_module(s.boundary, s.boundary_options)->prepare_kind());
   {
