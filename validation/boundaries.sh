@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Breach: the boundary-module comparison of issue 6, in one command:
 #   bash validation/boundaries.sh [BUILD_DIR] [RUNS_DIR]
-# runs every benchmark scene with each module (DBC, mDBC, mDBC-nsv, ghost) on the CPU (OMP_NUM_THREADS
+# runs every benchmark scene with each module (DBC, mDBC, mDBC-nsv, mDBC-wall, ghost) on the CPU (OMP_NUM_THREADS
 # threads), skipping runs already complete in RUNS_DIR (default runs/boundaries), then writes
 # validation/boundaries.md with the figures in validation/results/boundaries/. About 45 min
 # on a 2-core machine; with a CUDA build, BACKEND=cuda runs them on the GPU. MODULES="dbc
@@ -25,7 +25,7 @@ run() {  # name scene module [--set ...]
   [ "$module" = mdbc_wall ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip-wall)
   "$B" run "cases/$scene.toml" --backend "$BACKEND" --out "$R/$name" "${mod[@]}" "$@" 2>&1 | tail -n 2
 }
-MODULES=${MODULES:-dbc mdbc mdbc_nsv ghost}
+MODULES=${MODULES:-dbc mdbc mdbc_nsv mdbc_wall ghost}
 for m in $MODULES; do
   run hydro_$m hydrostatic2d $m --set output.snapshot_interval=0.5
   run hydro3d_$m hydrostatic3d $m --set output.snapshot_interval=0.5
@@ -65,7 +65,11 @@ ${PYTHON:-python3} validation/scripts/poiseuille_report.py --out "$OUT" \
   echo "Ghost: Marrone et al. (2011) ghost particles (boundaries/ghost/ghost_pass.h; cases/README.md)."
   echo "mdbc is DualSPHysics' mDBC no-slip (2 v_wall - v_g in every term); mdbc_nsv is mDBC with"
   echo "physics.mdbc_slip = \"no-slip-viscous\": free-slip velocities in continuity and artificial"
-  echo "viscosity, no-slip in the viscous terms, the ghost module's rule (boundaries/mdbc/mdbc_pass.h)."
+  echo "viscosity, no-slip in the viscous terms, the ghost module's rule (boundaries/mdbc/mdbc_pass.h);"
+  echo "mdbc_wall is mDBC with physics.mdbc_slip = \"no-slip-wall\": the wall's own velocity in those"
+  echo "inviscid terms, no-slip in the viscous ones, DualSPHysics 5.4's split (PHYSICS.md 7.2)."
+  echo "The finite column's own effect on the slump front, in the thin-film model: under 1 %"
+  echo "(validation/results/slump_lubrication.md)."
   echo "Wall contacts: how often the no-penetration clamp of mDBC and ghost walls (physics.wall_contact,"
   echo "on by default; boundaries/contact/wall_contact.h) moved a fluid particle back to 0.25 dp off a"
   echo "wall over the run (summary.json); '-' where it is off (DBC). Wall seconds are of this one run on"
