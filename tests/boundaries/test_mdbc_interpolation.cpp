@@ -41,7 +41,7 @@ struct WallCase {
 };
 
 struct Result {
-  std::vector<Real4> pos, vel_rho, ghost;
+  std::vector<Real4> pos, vel_rho, ghost, viscous_velocity;
 };
 
 Result run(const WallCase& s) {
@@ -70,7 +70,7 @@ Result run(const WallCase& s) {
       }
     }
   const std::size_t n = pos.size();
-  Buffer<CpuExec, Real4> bpos, bvr, bghost, tmp;
+  Buffer<CpuExec, Real4> bpos, bvr, bghost, bvisc, tmp;
   bpos.upload(pos);
   bvr.upload(vr);
   bghost.upload(ghost);
@@ -86,8 +86,10 @@ Result run(const WallCase& s) {
   const real mass = real(kRho0 * std::pow(kDp, s.dim));
   MdbcPass<WendlandC2> p{cells.view(), WendlandC2::make(h, s.dim), mass, real(kRho0), s.dim, s.slip, bodies,
                          bpos.data(), bghost.data(), bvr.data()};
+  bvisc.resize(n);
+  p.viscous_velocity = bvisc.data();
   CpuExec::for_each(n, p);
-  return Result{bpos.download(), bvr.download(), bghost.download()};
+  return Result{bpos.download(), bvr.download(), bghost.download(), bvisc.download()};
 }
 
 // Wall particles whose ghost node has a complete fluid support in x (and y).
@@ -163,21 +165,33 @@ TEST(MdbcInterpolation, VelocityModes) {
   // Uniform fluid velocity v_f: the Shepard value at the ghost node is v_f exactly; the wall
   // normal is +z. A body wall moving at v_w.
   const Vec3 vf{0.3f, 0, 0.1f}, vw{0, 0, 0.17f};
-  for (int slip : {int(MdbcSlip::no_slip), int(MdbcSlip::free_slip), int(MdbcSlip::density)}) {
+  for (int slip : {int(MdbcSlip::no_slip), int(MdbcSlip::free_slip), int(MdbcSlip::density),
+                   int(MdbcSlip::no_slip_viscous), int(MdbcSlip::no_slip_wall)}) {
     WallCase s;
     s.slip = slip;
     s.wall_code = kBodyBase;
     s.body_velocity = vw;
     s.fluid_velocity = vf;
     const Result r = run(s);
+    // The inviscid terms' velocity (the particle's), and the viscous terms' (the viscous
+    // velocity field; the split modes only).
+    const Vec3 no_slip{2 * vw.x - vf.x, 0, 2 * vw.z - vf.z}, free_slip{vf.x, 0, vf.z - 2 * (vf.z - vw.z)};
     Vec3 expect = vw;
-    if (slip == int(MdbcSlip::no_slip)) expect = Vec3{2 * vw.x - vf.x, 0, 2 * vw.z - vf.z};
-    if (slip == int(MdbcSlip::free_slip)) expect = Vec3{vf.x, 0, vf.z - 2 * (vf.z - vw.z)};
+    if (slip == int(MdbcSlip::no_slip)) expect = no_slip;
+    if (slip == int(MdbcSlip::free_slip) || slip == int(MdbcSlip::no_slip_viscous)) expect = free_slip;
+    const bool split = mdbc_viscous_field(slip);
     const int n = for_each_interior_wall(r, 2, [&](const Real4&, const Real4& v) {
       EXPECT_NEAR(v.x, expect.x, 1e-5) << "slip mode " << slip;
       EXPECT_NEAR(v.z, expect.z, 1e-5) << "slip mode " << slip;
     });
     EXPECT_GT(n, 0);
+    if (!split) continue;
+    for (std::size_t i = 0; i < r.pos.size(); ++i) {
+      const Real4 p = r.pos[i];
+      if (!is_boundary(code_of(p)) || p.x < 0.1 || p.x > 30 * kDp - 0.1) continue;
+      EXPECT_NEAR(r.viscous_velocity[i].x, no_slip.x, 1e-5) << "slip mode " << slip;
+      EXPECT_NEAR(r.viscous_velocity[i].z, no_slip.z, 1e-5) << "slip mode " << slip;
+    }
   }
 }
 
