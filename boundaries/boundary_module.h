@@ -68,7 +68,7 @@ inline bool uses_ghost_offsets(BoundaryPrepareKind k) { return k != BoundaryPrep
 
 // Scene options a module may take (physics.mdbc_slip).
 struct BoundaryOptions {
-  int slip = 1;  // MdbcSlip: 0 density only, 1 no-slip, 2 free-slip, 3 no-slip-viscous, 4 no-slip-wall
+  int slip = 4;  // MdbcSlip: 0 density only, 1 no-slip, 2 free-slip, 3 no-slip-viscous, 4 no-slip-wall
 };
 
 class BoundaryModule {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Breach: the boundary-module comparison of issue 6, in one command:
 #   bash validation/boundaries.sh [BUILD_DIR] [RUNS_DIR]
-# runs every benchmark scene with each module (DBC, mDBC, mDBC-nsv, mDBC-wall, ghost) on the CPU (OMP_NUM_THREADS
+# runs every benchmark scene with each module (DBC, mDBC, mDBC-ns, mDBC-nsv, ghost) on the CPU (OMP_NUM_THREADS
 # threads), skipping runs already complete in RUNS_DIR (default runs/boundaries), then writes
 # validation/boundaries.md with the figures in validation/results/boundaries/. About 45 min
 # on a 2-core machine; with a CUDA build, BACKEND=cuda runs them on the GPU. MODULES="dbc
@@ -21,11 +21,11 @@ run() {  # name scene module [--set ...]
   local mod=(--set physics.boundary="$module")
   # mdbc_nsv: mDBC with free-slip velocities in the inviscid terms, no-slip in the viscous ones
   [ "$module" = mdbc_nsv ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip-viscous)
-  # mdbc_wall: the wall's velocity in the inviscid terms, no-slip in the viscous ones (DualSPHysics 5.4)
-  [ "$module" = mdbc_wall ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip-wall)
+  # mdbc_ns: mDBC's classic no-slip, 2 v_wall - v_g in every term (DualSPHysics' NN code)
+  [ "$module" = mdbc_ns ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip)
   "$B" run "cases/$scene.toml" --backend "$BACKEND" --out "$R/$name" "${mod[@]}" "$@" 2>&1 | tail -n 2
 }
-MODULES=${MODULES:-dbc mdbc mdbc_nsv mdbc_wall ghost}
+MODULES=${MODULES:-dbc mdbc mdbc_ns mdbc_nsv ghost}
 for m in $MODULES; do
   run hydro_$m hydrostatic2d $m --set output.snapshot_interval=0.5
   run hydro3d_$m hydrostatic3d $m --set output.snapshot_interval=0.5
@@ -34,7 +34,7 @@ for m in $MODULES; do
   run poiseuille_$m poiseuille2d_newtonian $m --set output.snapshot_interval=1.5
 done
 args() { for m in $MODULES; do printf '%s ' "$m=$R/$1_$m"; done; }
-label() { case $1 in dbc) echo DBC ;; mdbc) echo mDBC ;; mdbc_nsv) echo mDBC-nsv ;; mdbc_wall) echo mDBC-wall ;; *) echo "$1" ;; esac; }
+label() { case $1 in dbc) echo DBC ;; mdbc) echo mDBC ;; mdbc_ns) echo mDBC-ns ;; mdbc_nsv) echo mDBC-nsv ;; *) echo "$1" ;; esac; }
 ${PYTHON:-python3} validation/scripts/boundary_report.py --out "$OUT" --gate $(args gate) \
   --slump $(args slump) --hydro $(args hydro) --hydro3d $(args hydro3d) > /dev/null
 ${PYTHON:-python3} validation/scripts/poiseuille_report.py --out "$OUT" \
@@ -63,11 +63,12 @@ ${PYTHON:-python3} validation/scripts/poiseuille_report.py --out "$OUT" \
   echo "DualSPHysics 5.4 on the same scenes (PHYSICS.md 11, 12.7): gate first passage DBC 0.155 s"
   echo "(6.6 dp), mDBC 0.180 s (7.65 dp); slump front DBC 0.86 / 1.06 m, mDBC 0.64 / 0.73 m at 1 / 2 s."
   echo "Ghost: Marrone et al. (2011) ghost particles (boundaries/ghost/ghost_pass.h; cases/README.md)."
-  echo "mdbc is DualSPHysics' mDBC no-slip (2 v_wall - v_g in every term); mdbc_nsv is mDBC with"
-  echo "physics.mdbc_slip = \"no-slip-viscous\": free-slip velocities in continuity and artificial"
-  echo "viscosity, no-slip in the viscous terms, the ghost module's rule (boundaries/mdbc/mdbc_pass.h);"
-  echo "mdbc_wall is mDBC with physics.mdbc_slip = \"no-slip-wall\": the wall's own velocity in those"
-  echo "inviscid terms, no-slip in the viscous ones, DualSPHysics 5.4's split (PHYSICS.md 7.2)."
+  echo "mdbc is mDBC with its default physics.mdbc_slip = \"no-slip-wall\": the wall's own velocity in"
+  echo "continuity and artificial viscosity, the no-slip 2 v_wall - v_g in the viscous terms (DualSPHysics"
+  echo "5.4's split, PHYSICS.md 7.2); mdbc_ns is the classic no-slip, 2 v_wall - v_g in every term"
+  echo "(DualSPHysics' NN code, Breach's default until session 6); mdbc_nsv is \"no-slip-viscous\":"
+  echo "free-slip velocities in those inviscid terms, no-slip in the viscous ones, the ghost module's"
+  echo "rule (boundaries/mdbc/mdbc_pass.h)."
   echo "The finite column's own effect on the slump front, in the thin-film model: under 1 %"
   echo "(validation/results/slump_lubrication.md)."
   echo "Wall contacts: how often the no-penetration clamp of mDBC and ghost walls (physics.wall_contact,"

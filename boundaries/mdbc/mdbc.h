@@ -1,6 +1,8 @@
 // Breach: modified dynamic boundary conditions, mDBC (English et al. 2022; PHYSICS.md 7.2):
-// DBC particles whose density (and velocity, for the no-slip and free-slip modes) are set
-// before every force pass from the fluid at their ghost nodes (mdbc_pass.h), with the ghost
+// DBC particles whose density (and velocity, for every mode but density-only; the default
+// no-slip-wall: the wall's velocity for the inviscid terms, 2 v_wall - v_ghost for the
+// viscous ones) are set before every force pass from the fluid at their ghost nodes
+// (mdbc_pass.h), with the ghost
 // offsets of boundaries/normals (CGAL). Fluid particles next to the wall keep their density
 // diffusion (the wall's density is a fluid-like value, not a DBC compression), and the
 // non-Newtonian terms use the extrapolated wall velocity as it is (no mirror: it already is

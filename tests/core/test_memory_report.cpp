@@ -47,9 +47,14 @@ TEST(MemoryReport, GhostViscousVelocityFieldOnlyWithAViscousTerm) {
     sets.push_back("run.dp=0.03");
     return engine_bytes(read_scene(testing::case_path("gate3d_water.toml"), sets));
   };
+  // mDBC's default no-slip-wall mode keeps the same no-slip field for its viscous terms;
+  // the classic no-slip (one velocity for every term) needs none.
   EXPECT_EQ(bytes({"physics.boundary=ghost"}), bytes({"physics.boundary=mdbc"}));
   EXPECT_EQ(bytes({"physics.boundary=ghost", "physics.viscosity=laminar"}),
-            bytes({"physics.boundary=mdbc", "physics.viscosity=laminar"}) + 16);
+            bytes({"physics.boundary=mdbc", "physics.viscosity=laminar"}));
+  EXPECT_EQ(bytes({"physics.boundary=ghost", "physics.viscosity=laminar"}),
+            bytes({"physics.boundary=mdbc", "physics.mdbc_slip=no-slip", "physics.viscosity=laminar"}) + 16);
+  EXPECT_EQ(bytes({"physics.boundary=ghost"}), bytes({"physics.boundary=mdbc", "physics.mdbc_slip=no-slip"}));
 }
 
 TEST(MemoryReport, NewtonianSceneHasNoRheologyFields) {

@@ -132,10 +132,11 @@ void expect_at_rest(const Result& r, double tank_x) {
 }
 
 TEST(Hydrostatic, Tank2DWithDbc) { expect_at_rest(run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0), 1.0); }
-// mDBC (issue 6): the same tank; the lowest fluid layer rests at the wall surface's
-// half-spacing (gap <= 0.6 dp) and the bed pressure follows rho g (H - z). Measured
-// (dp 0.02 m, 2 s): gap 0.50 dp, bed-row pressure within 1.8 % of rho g H (DBC: 0.50 dp,
-// 2.3 %: with walls initialised to the hydrostatic profile DBC shows no gap here either).
+// mDBC (issue 6; its default no-slip-wall mode): the same tank; the lowest fluid layer rests
+// at the wall surface's half-spacing (gap <= 0.6 dp) and the bed pressure follows
+// rho g (H - z). Measured (dp 0.02 m, 2 s): gap 0.50 dp, bed-row pressure within 1.65 % of
+// rho g H (classic no-slip 1.8 %; DBC: 0.50 dp, 2.3 %: with walls initialised to the
+// hydrostatic profile DBC shows no gap here either).
 TEST(Hydrostatic, Tank2DWithMdbc) {
   const Result r = run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0, {"physics.boundary=mdbc"});
   expect_at_rest(r, 1.0);
@@ -161,9 +162,10 @@ TEST(Hydrostatic, Tank3DWithGhostWithinOnePercent) {
   EXPECT_LE(r.wall_pressure_error, 0.01);
 }
 // mDBC with free-slip velocities in the inviscid terms (mdbc_slip = no-slip-viscous; the
-// viscous terms, absent here, would see no-slip). DualSPHysics' plain no-slip (the default)
-// lets the fluid creep into the tank's vertical edges and the bed pressure drift 5 % low by
-// 1 s (validation/boundaries.md); this mode nearly holds the tank at rest. The 1 % target of issue 6
+// viscous terms, absent here, would see no-slip). DualSPHysics' classic no-slip (mdbc_slip =
+// no-slip) lets the fluid creep into the tank's vertical edges and the bed pressure drift 5 %
+// low by 1 s, the default no-slip-wall 2.4 % (validation/boundaries.md); this mode nearly
+// holds the tank at rest. The 1 % target of issue 6
 // is NOT MET: measured gap 0.50 dp, bed row within 1.23 %, first wall layer 1.37 % (plain
 // no-slip: 0.47 dp, 4.6 %, 5.9 %; ghosts 0.85 %, 0.95 %). The test guards the measured level
 // (1.6 %) and prints the target's state.
