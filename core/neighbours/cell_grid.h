@@ -113,32 +113,70 @@ BREACH_HD bool candidate_in_support(const GridView& g, const Real4* positions, V
 }
 
 // Calls f(j, r_ij, r2) for every particle j of one part (fluid or boundary) with
-// 1e-18 <= |r_ij|^2 <= (2h)^2, where r_ij = x - x_j, candidate by candidate (ranges in order,
-// j ascending in each). `positions` are the sorted particle positions (w = code).
+// 1e-18 <= |r_ij|^2 <= (2h)^2, where r_ij = x - x_j, candidate by candidate (the rows of
+// CandidateRanges in order, j ascending in each). `positions` are the sorted particle
+// positions (w = code). The nested loops, not CandidateRanges' flat index, are the form
+// measured on the H100 (no integer division per range).
 template <class F>
 BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
                                          F&& f) {
-  const CandidateRanges c(g, part, x);
-  const int n_ranges = c.count();
-  for (int q = 0; q < n_ranges; ++q) {
-    std::uint32_t begin, end;
-    c.range(q, begin, end);
-    for (std::uint32_t j = begin; j < end; ++j) {
-      Vec3 d;
-      real r2;
-      if (candidate_in_support(g, positions, x, j, d, r2)) f(static_cast<int>(j), d, r2);
+  const std::uint32_t* cell_start = g.cell_start + (part == NeighbourPart::boundary ? g.n_cells : 0u);
+  const int cx = cell_coord(x.x, g.origin.x, g.inv_cell.x, g.nx);
+  const int cy = cell_coord(x.y, g.origin.y, g.inv_cell.y, g.ny);
+  const int cz = cell_coord(x.z, g.origin.z, g.inv_cell.z, g.nz);
+  const int y_lo = g.ny > 1 ? -g.reach : 0, y_hi = g.ny > 1 ? g.reach : 0;
+  const int z_lo = g.nz > 1 ? -g.reach : 0, z_hi = g.nz > 1 ? g.reach : 0;
+  for (int dz = z_lo; dz <= z_hi; ++dz) {
+    int z = cz + dz;
+    if (z < 0 || z >= g.nz) {
+      if (!g.periodic_z) continue;
+      z = ((z % g.nz) + g.nz) % g.nz;
+    }
+    for (int dy = y_lo; dy <= y_hi; ++dy) {
+      int y = cy + dy;
+      if (y < 0 || y >= g.ny) {
+        if (!g.periodic_y) continue;
+        y = ((y % g.ny) + g.ny) % g.ny;
+      }
+      const int row = (z * g.ny + y) * g.nx;
+      // Non-periodic x: the cells cx-reach..cx+reach are one contiguous range of particles.
+      // Periodic x: visit them one by one with wrapped indices.
+      const int n_ranges = g.periodic_x ? 2 * g.reach + 1 : 1;
+      for (int r = 0; r < n_ranges; ++r) {
+        int x0, x1;
+        if (!g.periodic_x) {
+          x0 = cx - g.reach > 0 ? cx - g.reach : 0;
+          x1 = cx + g.reach < g.nx - 1 ? cx + g.reach : g.nx - 1;
+        } else {
+          x0 = x1 = (((cx + r - g.reach) % g.nx) + g.nx) % g.nx;
+        }
+        const std::uint32_t begin = cell_start[row + x0];
+        const std::uint32_t end = cell_start[row + x1 + 1];
+        for (std::uint32_t j = begin; j < end; ++j) {
+          const Real4 pj = positions[j];
+          Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
+          if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
+          const real r2 = norm2(d);
+          if (r2 <= g.support2 && r2 >= real(1e-18)) f(static_cast<int>(j), d, r2);
+        }
+      }
     }
   }
 }
 
 // The same calls in the same order, in batches: the thread first collects up to K
-// neighbours into `batch` (candidate tests only), then calls f on them. Why (GPU): the 32
-// threads of a warp walk different candidates in lockstep, and about 1 candidate in 3.7
-// passes the test (cells of h), so in the direct walk some thread of the warp almost always
-// has its candidate inside and the whole warp pays for f on nearly every candidate (Nsight:
-// ~75 instructions per candidate, about the cost of f). Batched, f runs about once per true
-// neighbour. The batch is K words per thread (on the GPU a column of shared memory, so the
-// threads of a warp write and read different banks).
+// neighbours into `batch` (candidate tests only), then calls f on them. The idea (GPU): the
+// 32 threads of a warp walk different candidates in lockstep and about 1 candidate in 3.7
+// passes the test (cells of h), so in the direct walk the warp might pay for f on nearly
+// every candidate; batched, f would run about once per true neighbour. MEASURED SLOWER, so
+// it is off (BREACH_CUDA_NEIGHBOUR_BATCH 0): on an H100, one call, 300 steps
+// (validation/results/gpu-h100-2026-12-13-s6/), dsph_107k 1.420 ms per step with batches of
+// 16 and 1.230 with 32, against 0.985 walking directly; dsph_1m 8.05 / 7.64 against 4.85.
+// The force pass at 1 M took 3.89 ms at the same IPC (2.59) as the direct walk's 2.6 ms: it
+// executes more instructions, so the warp was not paying the pair body on every candidate
+// (branch efficiency was 89 % already). Kept, with its unit test, for the next experiment
+// on the walk (tests/benchmarks/README.md). On the GPU the batch is K words per thread in a
+// column of shared memory (threads of a warp write different banks).
 template <int K, class F>
 BREACH_HD void for_each_neighbour_batched(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
                                           std::uint32_t* batch, int batch_stride, F&& f) {
@@ -170,13 +208,15 @@ BREACH_HD void for_each_neighbour_batched(const GridView& g, NeighbourPart part,
 // Threads per block of every kernel that queries neighbours (exec_cuda.cuh checks it): the
 // batch's shared-memory columns are indexed by threadIdx.x.
 inline constexpr int kNeighbourBatchThreads = 128;
-// Neighbours per batch in CUDA kernels; 0 walks candidate by candidate (for comparison).
+// Neighbours per batch in CUDA kernels; 0 (the default) walks candidate by candidate, the
+// faster on an H100 (above).
 #ifndef BREACH_CUDA_NEIGHBOUR_BATCH
-#define BREACH_CUDA_NEIGHBOUR_BATCH 16
+#define BREACH_CUDA_NEIGHBOUR_BATCH 0
 #endif
 
 // Calls f(j, r_ij, r2) for every particle j of one part with 1e-18 <= |r_ij|^2 <= (2h)^2, in
-// the same order on both backends: directly on the CPU, batched in CUDA kernels.
+// the same order on both backends: directly, or batched in CUDA kernels when
+// BREACH_CUDA_NEIGHBOUR_BATCH > 0.
 template <class F>
 BREACH_HD void for_each_neighbour_in(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
                                      F&& f) {
