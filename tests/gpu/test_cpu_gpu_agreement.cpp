@@ -42,17 +42,23 @@ Diff run_both_scene(const Scene& scene, int steps) {
   EXPECT_NEAR(cpu->time(), gpu->time(), 1e-12);
   const HostSnapshot a = cpu->snapshot(), b = gpu->snapshot();
   Diff d;
+  std::size_t i_vel = 0, i_rho = 0;  // where the largest differences are (printed)
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a.code[i], b.code[i]) << "particle " << i;
     const auto &pa = a.position[i], &pb = b.position[i];
     const auto &va = a.velocity_density[i], &vb = b.velocity_density[i];
     d.pos = std::max(d.pos, double(std::max({std::abs(pa.x - pb.x), std::abs(pa.y - pb.y), std::abs(pa.z - pb.z)})));
-    d.vel = std::max(d.vel, double(std::max({std::abs(va.x - vb.x), std::abs(va.y - vb.y), std::abs(va.z - vb.z)})));
-    d.rho = std::max(d.rho, double(std::abs(va.w - vb.w)));
+    const double dv = std::max({std::abs(va.x - vb.x), std::abs(va.y - vb.y), std::abs(va.z - vb.z)});
+    if (dv > d.vel) d.vel = dv, i_vel = i;
+    if (std::abs(va.w - vb.w) > d.rho) d.rho = std::abs(va.w - vb.w), i_rho = i;
     d.vmax = std::max(d.vmax, double(std::sqrt(va.x * va.x + va.y * va.y + va.z * va.z)));
   }
   std::printf("CPU-GPU after %d steps: max |dx| = %.3g m (%.3g dp), max |dv| = %.3g m/s (vmax %.3g), max |drho| = %.3g\n",
               steps, d.pos, d.pos / scene.run.dp, d.vel, d.vmax, d.rho);
+  if (a.size() > 0)
+    for (const auto& [what, k] : {std::pair{"dv", i_vel}, std::pair{"drho", i_rho}})
+      std::printf("  largest %s at particle %zu (code %d) at (%.4f, %.4f, %.4f) m\n", what, k, int(a.code[k]),
+                  a.position[k].x, a.position[k].y, a.position[k].z);
   EXPECT_LT(d.pos, 1e-3 * scene.run.dp);
   EXPECT_LT(d.vel, 1e-3 * std::max(d.vmax, 0.1));
   EXPECT_LT(d.rho, 0.05);  // kg/m^3, i.e. 5e-5 relative
