@@ -90,8 +90,14 @@ INSTANTIATE_TEST_SUITE_P(
                                  "domain.max=[1.55,0.3,0.5]"},
         // The boundary modules' passes and their wall-contact clamp (boundaries/contact).
         std::vector<std::string>{"physics.boundary=mdbc"},
+        // Without the clamp: it takes the approach velocity off a particle closer than 0.25 dp
+        // and leaves it on one just farther, a jump that a rounding difference can flip. Here
+        // it flipped for one particle at the gate's face: the CPU against itself, cells of 2h
+        // against cells of h (another summation order), differed by 7.3e-4 m/s and 0.14 kg/m^3
+        // after 200 steps with the clamp and by 1.2e-5 m/s and 0.003 kg/m^3 without (session
+        // 6); the GPU run with the clamp differed from the CPU by the same 7.3e-4 and 0.14.
         std::vector<std::string>{"physics.boundary=mdbc", "physics.mdbc_slip=no-slip-viscous",
-                                 "physics.viscosity=laminar"},
+                                 "physics.viscosity=laminar", "physics.wall_contact=none"},
         std::vector<std::string>{"physics.boundary=ghost", "physics.viscosity=laminar", "physics.integrator=verlet"}));
 
 // Non-Newtonian: every law, both shear-rate estimators and both stress forms, on the 3D
