@@ -26,8 +26,8 @@ class ModifiedDynamicBoundary final : public BoundaryModule {
   }
   BoundaryPairRule pair_rule() const override {
     BoundaryPairRule r{false, true, o_.slip == int(MdbcSlip::density)};
-    // no-slip-viscous: free-slip velocities for the inviscid terms, no-slip ones in the
-    // viscous velocity field for the viscous terms (mdbc_pass.h)
+    // no-slip-viscous and no-slip-wall: the inviscid terms' velocity in the particle, the
+    // no-slip one in the viscous velocity field for the viscous terms (mdbc_pass.h)
     r.viscous_velocity_field = mdbc_viscous_field(o_.slip);
     return r;
   }

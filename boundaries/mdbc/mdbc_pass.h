@@ -39,6 +39,9 @@
 namespace breach {
 
 enum class MdbcSlip : int { density = 0, no_slip = 1, free_slip = 2, no_slip_viscous = 3, no_slip_wall = 4 };
+// Their names in scenes (physics.mdbc_slip), indexed by MdbcSlip.
+inline constexpr const char* kMdbcSlipNames[] = {"density", "no-slip", "free-slip", "no-slip-viscous", "no-slip-wall"};
+static_assert(sizeof(kMdbcSlipNames) / sizeof(kMdbcSlipNames[0]) == int(MdbcSlip::no_slip_wall) + 1);
 
 // The modes whose viscous terms read the engine's viscous velocity field.
 BREACH_HD bool mdbc_viscous_field(int slip) {

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "boundaries/mdbc/mdbc_pass.h"
 #include "boundaries/normals/normals.h"
 #include "rheology/registry.h"
 
@@ -26,12 +28,7 @@ std::vector<std::string> SolverSetup::active_effects() const {
     e.push_back(std::string("density_diffusion:") + to_string(density_diffusion));
   e.push_back(std::string("integrator:") + to_string(integrator));
   e.push_back("boundary:" + boundary +
-              (boundary == "mdbc" ? std::string(boundary_options.slip == 0   ? "(density)"
-                                                : boundary_options.slip == 2 ? "(free-slip)"
-                                                : boundary_options.slip == 3 ? "(no-slip-viscous)"
-                                                : boundary_options.slip == 4 ? "(no-slip-wall)"
-                                                                             : "(no-slip)")
-                                  : std::string()));
+              (boundary == "mdbc" ? std::string("(") + kMdbcSlipNames[boundary_options.slip] + ")" : std::string()));
   if (!wall_tension) e.push_back("wall_tension:none");
   if (wall_contact_distance > 0) e.push_back("wall_contact:clamp");
   if (verlet_filter > 0) e.push_back(fmt::format("verlet_filter:{:g}", verlet_filter));
@@ -130,11 +127,11 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.domain = scene.domain;
   s.boundary = ph.boundary;
   s.wall_tension = ph.wall_tension == "allow";
-  s.boundary_options.slip = ph.mdbc_slip == "density"           ? 0
-                            : ph.mdbc_slip == "free-slip"       ? 2
-                            : ph.mdbc_slip == "no-slip-viscous" ? 3
-                            : ph.mdbc_slip == "no-slip-wall"    ? 4
-                                                                : 1;
+  // The reader accepts only these names (scene_reader.cpp).
+  s.boundary_options.slip = int(std::find(std::begin(kMdbcSlipNames), std::end(kMdbcSlipNames), ph.mdbc_slip) -
+                                std::begin(kMdbcSlipNames));
+  if (s.boundary_options.slip >= int(std::size(kMdbcSlipNames)))
+    throw std::invalid_argument("unknown physics.mdbc_slip '" + ph.mdbc_slip + "'");
   const bool has_normals = uses_ghost_offsets(make_boundary_module(s.boundary, s.boundary_options)->prepare_kind());
   {
     const std::string contact = ph.wall_contact.empty() ? (has_normals ? "clamp" : "none") : ph.wall_contact;
