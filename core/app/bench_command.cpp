@@ -8,6 +8,9 @@
 //                             Symplectic) at dp 0.0045 m with mDBC walls
 //   water_gate_300k_mdbc      the same scene with water (cases/gate3d_water.toml): what the
 //                             rheology costs per step, in one run
+//   carbopol_poiseuille_3k    the 2D Carbopol Poiseuille channel of issue 3 at b/40 (3440
+//                             particles, DBC): a small scene, bound by latency, not bandwidth,
+//                             whose runs need ~2 M viscous-limited steps
 //   scaling_<N>               the DualSPHysics case at dp chosen for N = 0.1 M .. 10 M particles
 //   effect_<name>             the cost of each effect: dsph_107k with one option changed
 //                             (effect_base is dsph_107k itself, effect_base_again measures it
@@ -46,6 +49,7 @@ std::vector<Bench> benches() {
       {"dsph_1m_mdbc", "dambreak3d_dsph.toml", {"run.dp=0.0047", "physics.boundary=mdbc"}},
       {"carbopol_gate_300k_mdbc", "gate3d_carbopol.toml", {"run.dp=0.0045", "physics.boundary=mdbc"}},
       {"water_gate_300k_mdbc", "gate3d_water.toml", {"run.dp=0.0045", "physics.boundary=mdbc"}},
+      {"carbopol_poiseuille_3k", "poiseuille2d_carbopol.toml", {"run.dp=0.00125"}},
   };
   // One option at a time on dsph_107k (DBC, artificial viscosity, no DDT, Symplectic). The
   // disabled effects cost no instruction by construction (`if constexpr` in the passes, no
@@ -147,7 +151,7 @@ int run_bench(const std::string& backend, long steps, long warmup, const std::st
       const Scene scene = read_scene(source_dir() + "/cases/" + b.scene, sets);
       const ParticleSet ps = build_particles(scene);
       SolverSetup setup = make_setup(scene, ps);
-      setup.cell_reach = cell_reach;
+      if (cell_reach > 0) setup.cell_reach = cell_reach;
       if (nlist == "on") setup.neighbour_list = NeighbourListMode::on;
       if (nlist == "off") setup.neighbour_list = NeighbourListMode::off;
       auto engine = make_engine(backend.empty() ? scene.run.backend : backend, setup, ps);

@@ -153,6 +153,7 @@ struct RunSpec {
   std::optional<long> max_steps;          // stop after this many steps
   std::string backend = "auto";          // auto | cpu | cuda
   std::string neighbour_list = "auto";   // auto (on for cuda, off for cpu) | on | off
+  int cell_reach = 0;                     // neighbour-grid cells per support; 0 = the backend's
   // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
   double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)
   double max_out_fraction = 0.01;         // fraction of fluid particles allowed to leave

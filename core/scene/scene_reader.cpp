@@ -428,12 +428,13 @@ void Reader::read_domain(const Tbl& d, DomainSpec& dom) {
 void Reader::read_run(const Tbl& r, RunSpec& run) {
   if (!r.t) fail(nullptr, "run", "missing required table [run] (with dp and t_end)");
   check_keys(r, {"dp", "t_end", "dt_fixed", "coef_dt_min", "max_steps", "backend", "density_band",
-                 "max_out_fraction", "dt_collapse_steps", "checkpoint_interval", "neighbour_list"});
+                 "max_out_fraction", "dt_collapse_steps", "checkpoint_interval", "neighbour_list", "cell_reach"});
   run.dp = req_number(r, "dp", Range::positive, "m");
   run.t_end = req_number(r, "t_end", Range::positive, "s");
   run.dt_fixed = opt_number(r, "dt_fixed", Range::positive, "s");
   run.coef_dt_min = opt_number(r, "coef_dt_min", Range::positive, "").value_or(run.coef_dt_min);
   run.max_steps = opt_integer(r, "max_steps", 1);
+  run.cell_reach = static_cast<int>(opt_integer(r, "cell_reach", 0, 3).value_or(0));
   static const Choices<const char*> backends{{"auto", "auto"}, {"cpu", "cpu"}, {"cuda", "cuda"}};
   run.backend = opt_choice(r, "backend", backends).value_or("auto");
   static const Choices<const char*> lists{{"auto", "auto"}, {"on", "on"}, {"off", "off"}};

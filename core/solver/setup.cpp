@@ -156,6 +156,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.density_band = scene.run.density_band;
   s.max_out_fraction = scene.run.max_out_fraction;
   s.dt_collapse_steps = scene.run.dt_collapse_steps;
+  s.cell_reach = scene.run.cell_reach;
   s.neighbour_list = scene.run.neighbour_list == "on"    ? NeighbourListMode::on
                      : scene.run.neighbour_list == "off" ? NeighbourListMode::off
                                                          : NeighbourListMode::automatic;

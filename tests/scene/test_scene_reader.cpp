@@ -492,6 +492,8 @@ const BadCase kBadCases[] = {
      "expected an integer >= 1 and <= 2147483647, got 4294967296"},
     {"dbc_with_wall_contact.toml", {}, nullptr, 17, "physics.wall_contact",
      "'clamp' needs the wall normals of boundary = 'mdbc' or 'ghost'"},
+    {"cell_reach_too_large.toml", {}, nullptr, 10, "run.cell_reach",
+     "expected an integer >= 0 and <= 3, got 4"},
     {"wall_contact_distance_too_large.toml", {}, nullptr, 17, "physics.wall_contact_distance",
      "expected a distance in dp in (0, 0.5] (fluid rests 0.5 dp off a wall), got 0.7"},
 };
