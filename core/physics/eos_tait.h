@@ -1,5 +1,10 @@
-// Breach: Tait (Cole) equation of state, p = B [(rho/rho0)^gamma - 1], B = c0^2 rho0 / gamma
-// (Monaghan 1994; PHYSICS.md section 2).
+// Breach: Tait (Cole) equation of state, p = B [(rho/rho0)^gamma - 1] + p_b, B = c0^2 rho0 / gamma
+// (Monaghan 1994; PHYSICS.md section 2). p_b is an optional background pressure
+// (physics.background_pressure, default 0): uniform, it adds no force to a particle whose
+// support is full and ordered, and pushes a disordered one back apart; so it keeps a flow
+// without free surface (a periodic channel) out of tension, where particles would pair up
+// (the tensile instability; Morris et al. 1997 used one for their Poiseuille flows). A free
+// surface must keep p_b = 0 (the surface would be pulled outwards).
 #pragma once
 
 #include <cmath>
@@ -10,20 +15,21 @@ namespace breach {
 
 struct TaitEos {
   real rho0, b, gamma, inv_rho0, c0;
+  real p_back = 0;  // background pressure p_b (Pa)
 
-  static TaitEos make(double rho0, double c0, double gamma) {
-    return TaitEos{real(rho0), real(c0 * c0 * rho0 / gamma), real(gamma), real(1.0 / rho0), real(c0)};
+  static TaitEos make(double rho0, double c0, double gamma, double p_back = 0) {
+    return TaitEos{real(rho0), real(c0 * c0 * rho0 / gamma), real(gamma), real(1.0 / rho0), real(c0), real(p_back)};
   }
   BREACH_HD real pressure(real rho) const {
     const real x = rho * inv_rho0;
     if (gamma == real(7)) {  // the common case, without a pow()
       const real x2 = x * x, x4 = x2 * x2;
-      return b * (x4 * x2 * x - real(1));
+      return b * (x4 * x2 * x - real(1)) + p_back;
     }
-    return b * (powf(x, gamma) - real(1));
+    return b * (powf(x, gamma) - real(1)) + p_back;
   }
-  // Inverse: the density at which the EOS gives pressure p (p > -B).
-  BREACH_HD real density(real p) const { return rho0 * powf(real(1) + p / b, real(1) / gamma); }
+  // Inverse: the density at which the EOS gives pressure p (p > p_b - B).
+  BREACH_HD real density(real p) const { return rho0 * powf(real(1) + (p - p_back) / b, real(1) / gamma); }
 };
 
 }  // namespace breach

@@ -121,6 +121,7 @@ struct PhysicsSpec {
   std::optional<double> speed_of_sound;   // m/s
   std::optional<double> still_water_height;  // H_swl, m; default: from the highest fluid particle
   double gamma = 7.0;                     // Tait exponent
+  double background_pressure = 0;         // Pa, added to the Tait pressure (no free surface)
   ViscosityKind viscosity = ViscosityKind::artificial;
   double artificial_alpha = 0.01;         // alpha of the artificial viscosity
   double viscosity_bound_factor = 1.0;    // alpha multiplier for fluid-boundary pairs
@@ -152,7 +153,7 @@ struct RunSpec {
   double coef_dt_min = 0.05;              // dt_min = coef_dt_min * h / c0
   std::optional<long> max_steps;          // stop after this many steps
   std::string backend = "auto";          // auto | cpu | cuda
-  std::string neighbour_list = "auto";   // auto (on for cuda, off for cpu) | on | off
+  std::string neighbour_list = "auto";   // auto (cuda: on with a strain-rate or SPS pass) | on | off
   int cell_reach = 0;                     // neighbour-grid cells per support; 0 = the backend's
   // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
   double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)

@@ -448,7 +448,7 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
 
 void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
   check_keys(p, {"kernel", "coefh", "hdp", "gravity", "coefsound", "speed_of_sound",
-                 "still_water_height", "gamma", "viscosity", "artificial_alpha",
+                 "still_water_height", "gamma", "background_pressure", "viscosity", "artificial_alpha",
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
                  "integrator", "verlet_steps", "verlet_filter", "cfl", "boundary", "initial_density", "shear_rate",
                  "viscous_form", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
@@ -476,6 +476,8 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
   ph.speed_of_sound = opt_number(p, "speed_of_sound", Range::positive, "m/s");
   ph.still_water_height = opt_number(p, "still_water_height", Range::positive, "m");
   ph.gamma = opt_number(p, "gamma", Range::positive, "").value_or(ph.gamma);
+  ph.background_pressure =
+      opt_number(p, "background_pressure", Range::nonneg, "Pa").value_or(ph.background_pressure);
 
   static const Choices<ViscosityKind> viscs{{"artificial", ViscosityKind::artificial},
                                             {"laminar", ViscosityKind::laminar},

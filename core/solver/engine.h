@@ -77,7 +77,7 @@ struct InitialDensityPass {
   int hydrostatic;
   BREACH_HD real profile(real z) const {
     if (!hydrostatic || z >= surface_z) return eos.rho0;
-    return eos.density(rho0_g * (surface_z - z));
+    return eos.density(eos.p_back + rho0_g * (surface_z - z));  // gauge + background
   }
   BREACH_HD void operator()(int i) const {
     const Real4 p = pos[i];
@@ -395,7 +395,7 @@ class Engine final : public EngineBase {
   }
 
   // --- building blocks (public for nvcc's extended-lambda rules; not part of the API) --
-  TaitEos eos_() const { return TaitEos::make(s_.rho0, s_.c0, s_.gamma); }
+  TaitEos eos_() const { return TaitEos::make(s_.rho0, s_.c0, s_.gamma, s_.background_pressure); }
   WendlandC2 wendland() const { return WendlandC2::make(s_.h, s_.dim); }
   CubicSpline cubic() const { return CubicSpline::make(s_.h, s_.dim, s_.dp); }
 

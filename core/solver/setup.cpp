@@ -32,6 +32,7 @@ std::vector<std::string> SolverSetup::active_effects() const {
   if (!wall_tension) e.push_back("wall_tension:none");
   if (wall_contact_distance > 0) e.push_back("wall_contact:clamp");
   if (verlet_filter > 0) e.push_back(fmt::format("verlet_filter:{:g}", verlet_filter));
+  if (background_pressure > 0) e.push_back(fmt::format("background_pressure:{:g}Pa", background_pressure));
   if (kernel == KernelKind::cubic) e.push_back("tensile_correction");
   if (motion.size() > 0) e.push_back("imposed_motion:" + std::to_string(motion.size()));
   for (int a = 0; a < 3; ++a)
@@ -53,6 +54,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   const MaterialSpec& mat = scene.materials.front();
   s.rho0 = mat.density;
   s.gamma = ph.gamma;
+  s.background_pressure = ph.background_pressure;
   s.gravity = ph.gravity;
   const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] +
                              s.gravity[2] * s.gravity[2]);

@@ -17,16 +17,19 @@
 
 namespace breach {
 
-// The per-step neighbour list (core/neighbours/neighbour_list.h): the backend's default
-// (on for CUDA, off for the CPU), or forced on or off (scene key run.neighbour_list).
+// The per-step neighbour list (core/neighbours/neighbour_list.h): the backend's default, or
+// forced on or off (scene key run.neighbour_list). A backend's default is a flag: "on for
+// scenes whose force evaluation walks the neighbours more than once" (a strain-rate or SPS
+// pass before the forces), off otherwise; true for CUDA, false for the CPU.
 enum class NeighbourListMode { automatic, on, off };
-inline constexpr bool kCpuNeighbourListDefault = false;   // CpuExec::neighbour_list_default
-inline constexpr bool kCudaNeighbourListDefault = false;  // CudaExec::neighbour_list_default
+inline constexpr bool kCpuNeighbourListDefault = false;  // CpuExec::neighbour_list_default
+inline constexpr bool kCudaNeighbourListDefault = true;  // CudaExec::neighbour_list_default
 
 struct SolverSetup {
   int dim = 3;
   double dp = 0, h = 0, support = 0;
   double rho0 = 1000, gamma = 7, c0 = 0, b_eos = 0;
+  double background_pressure = 0;  // Pa, added to the EOS (eos_tait.h)
   double surface_z = 0;      // free surface of the initial hydrostatic profile, m
   double swl_height = 0;     // still-water depth used for c0, m
   double mass_fluid = 0, mass_bound = 0;
@@ -85,9 +88,14 @@ struct SolverSetup {
 
 SolverSetup make_setup(const Scene& scene, const ParticleSet& particles);
 
+// More than one neighbour walk per force evaluation: the strain-rate pass of a non-Newtonian
+// fluid or the SPS pass, then the force pass (where a list is walked again, not rebuilt).
+inline bool several_neighbour_walks(const SolverSetup& s) {
+  return s.non_newtonian || s.viscosity == ViscosityKind::laminar_sps;
+}
 inline bool uses_neighbour_list(const SolverSetup& s, bool backend_default) {
   return s.neighbour_list == NeighbourListMode::on ||
-         (s.neighbour_list == NeighbourListMode::automatic && backend_default);
+         (s.neighbour_list == NeighbourListMode::automatic && backend_default && several_neighbour_walks(s));
 }
 inline double grid_skin(const SolverSetup& s, bool list) { return s.grid_skin >= 0 ? s.grid_skin : (list ? 0.05 : 0.0); }
 // Candidates per particle the list holds: 1.4 x a full lattice neighbourhood of radius

@@ -84,5 +84,17 @@ TEST(Eos, TaitRoundTripAndReference) {
   EXPECT_NEAR(g5.pressure(1010.0f), 100.0 * 1000.0 / 5.0 * (std::pow(1.01, 5) - 1), 0.05);
 }
 
+// A background pressure shifts the pressure at every density by p_b and nothing else; the
+// inverse stays the inverse (the hydrostatic start, the ghosts' pressure extrapolation).
+TEST(Eos, BackgroundPressureShiftsEveryPressure) {
+  const TaitEos e = TaitEos::make(1000.0, 1.5, 7.0);
+  const TaitEos pb = TaitEos::make(1000.0, 1.5, 7.0, 200.0);
+  for (real rho : {990.0f, 1000.0f, 1003.0f, 1020.0f}) {
+    EXPECT_NEAR(pb.pressure(rho) - e.pressure(rho), 200.0, 1e-3) << rho;
+    EXPECT_NEAR(pb.density(pb.pressure(rho)), rho, 1e-3) << rho;
+  }
+  EXPECT_FLOAT_EQ(pb.density(200.0f), 1000.0f);
+}
+
 }  // namespace
 }  // namespace breach
