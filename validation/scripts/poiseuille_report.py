@@ -9,7 +9,9 @@ snapshot of each run it prints the L2 error of u(z) over the fluid particles aga
 exact Herschel-Bulkley / power-law / Newtonian profile (relative to the exact centreline
 speed), the centreline speed and, with a yield stress, the plug half-width (largest |z| of
 a particle layer at >= 97 % of the layer-mean centreline speed) against tau_y / G. It also
-prints the L2 error of the previous snapshot, so a reader sees whether the run was steady.
+prints the L2 error of the previous snapshot, so a reader sees whether the run was steady,
+the fluid's density range and the closest two fluid particles (in dp: particles pairing up
+show there); the history adds the scatter of u within the sheared zone's particle layers. --history also writes DIR/poiseuille_history.csv, every snapshot of every run.
 Writes DIR/poiseuille_profiles.png and DIR/poiseuille_summary.csv. Needs numpy, h5py,
 matplotlib and tomllib (Python >= 3.11) or tomli.
 """
@@ -42,7 +44,23 @@ def exact_profile(z, law, G, b):
     return np.where(y <= y0, c * (b - y0) ** e, c * ((b - y0) ** e - np.maximum(y - y0, 0) ** e)), y0
 
 
-def analyse(run):
+def min_spacing(x, scene):
+    """Smallest distance between two fluid particles (periodic along x; all pairs, these
+    channels hold a few thousand): particles pairing up (the tensile instability) show as a
+    spacing well below dp."""
+    lo, hi = scene["domain"]["min"], scene["domain"]["max"]
+    per = np.array([hi[a] - lo[a] if "xyz"[a] in scene["domain"].get("periodic", []) else 0.0 for a in range(3)])
+    best = np.inf
+    for k in range(0, len(x), 512):
+        d = x[k:k + 512, None, :] - x[None, :, :]
+        d -= per * np.round(d / np.where(per > 0, per, 1.0))
+        r2 = (d ** 2).sum(-1)
+        r2[r2 == 0] = np.inf  # the particle itself
+        best = min(best, float(r2.min()))
+    return float(np.sqrt(best))
+
+
+def analyse(run, every=False):
     scene = tomllib.load(open(os.path.join(run, "scene.toml"), "rb"))
     law = scene["material"][0]
     G = law["density"] * scene["physics"]["gravity"][0]
@@ -50,7 +68,7 @@ def analyse(run):
     dp = scene["run"]["dp"]
     snaps = sorted(glob.glob(os.path.join(run, "snapshots", "snap_*.h5")))
     rows = []
-    for path in snaps[-2:]:
+    for path in (snaps if every else snaps[-2:]):
         s = load(path)
         f = s["code"] == 0
         z = s["position"][f, 2].astype(float)
@@ -64,7 +82,14 @@ def analyse(run):
         means = {k: np.mean(v) for k, v in layers.items()}
         uc = max(means.values())
         plug = max(abs(k) * 0.5 * dp for k, m in means.items() if m >= 0.97 * uc)
-        rows.append(dict(time=float(s["time"]), l2=l2, uc=uc, uc_exact=uc_exact, plug=plug, y0=y0, z=z, u=u))
+        rho = s["density"][f].astype(float)
+        # Scatter of u within the particle layers of the sheared zone (|z| > tau_y / G): 0 in
+        # an ordered steady flow, the first sign of the layers breaking up.
+        sheared = [np.std(v) for k, v in layers.items() if abs(k) * 0.5 * dp > y0 and len(v) > 1]
+        u_scatter = float(np.mean(sheared)) if sheared else 0.0
+        rows.append(dict(time=float(s["time"]), l2=l2, uc=uc, uc_exact=uc_exact, plug=plug, y0=y0, z=z, u=u,
+                         rho_min=float(rho.min()), rho_max=float(rho.max()), u_scatter=u_scatter,
+                         spacing=min_spacing(s["position"][f].astype(float), scene) / dp))
     return scene, law, G, b, dp, rows
 
 
@@ -72,14 +97,26 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", required=True)
     ap.add_argument("runs", nargs="+")
+    ap.add_argument("--history", action="store_true", help="every snapshot's row in DIR/poiseuille_history.csv")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
+    if a.history:
+        hist = ["run,time_s,l2_of_centreline,centreline_m_per_s,fluid_density_min,fluid_density_max,"
+                "closest_particles_dp,sheared_layer_u_scatter_m_per_s"]
+        for spec in a.runs:
+            run, _, label = spec.partition(":")
+            label = label or os.path.basename(run.rstrip("/"))
+            for r in analyse(run, every=True)[-1]:
+                hist.append(f"{label},{r['time']:.3f},{r['l2']:.5f},{r['uc']:.5f},{r['rho_min']:.2f},{r['rho_max']:.2f},"
+                            f"{r['spacing']:.3f},{r['u_scatter']:.3e}")
+        open(os.path.join(a.out, "poiseuille_history.csv"), "w").write("\n".join(hist) + "\n")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, len(a.runs), figsize=(4 * len(a.runs), 4), squeeze=False)
     lines = ["run,law,shear_rate,viscous_form,dp_m,time_s,l2_of_centreline,l2_previous_snapshot,"
-             "centreline_m_per_s,exact_centreline_m_per_s,plug_half_width_m,tau_y_over_G_m"]
+             "centreline_m_per_s,exact_centreline_m_per_s,plug_half_width_m,tau_y_over_G_m,"
+             "fluid_density_min,fluid_density_max,closest_particles_dp"]
     for ax, spec in zip(axes[0], a.runs):
         run, _, label = spec.partition(":")
         scene, law, G, b, dp, rows = analyse(run)
@@ -90,9 +127,12 @@ def main():
         print(f"{label}: {law.get('rheology', 'newtonian')} {sr}/{vf} dp={dp} t={last['time']:.2f} s: L2 {last['l2']:.4f} "
               f"(previous snapshot {prev['l2']:.4f} at t={prev['time']:.2f} s), centreline {last['uc']:.5f} vs "
               f"{last['uc_exact']:.5f} m/s" + (f", plug half-width {last['plug']:.4f} m vs tau_y/G {last['y0']:.4f} m"
-                                                 if last["y0"] > 0 else ""))
+                                                 if last["y0"] > 0 else "")
+              + f"; fluid density {last['rho_min']:.1f}..{last['rho_max']:.1f} kg/m^3, closest particles "
+                f"{last['spacing']:.2f} dp")
         lines.append(f"{label},{law.get('rheology', 'newtonian')},{sr},{vf},{dp},{last['time']:.4f},{last['l2']:.5f},{prev['l2']:.5f},"
-                     f"{last['uc']:.6f},{last['uc_exact']:.6f},{last['plug']:.5f},{last['y0']:.5f}")
+                     f"{last['uc']:.6f},{last['uc_exact']:.6f},{last['plug']:.5f},{last['y0']:.5f},"
+                     f"{last['rho_min']:.2f},{last['rho_max']:.2f},{last['spacing']:.3f}")
         zz = np.linspace(-b, b, 401)
         ax.plot(last["u"], last["z"], ".", ms=2, label=f"Breach t={last['time']:.1f} s")
         ax.plot(exact_profile(zz, law, G, b)[0], zz, "k-", lw=1, label="exact (PHYSICS.md 12.1)")
