@@ -204,7 +204,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   bench->add_option("--cell-reach", *cell_reach,
                     "Neighbour-grid cells per kernel support (0: the backend's default; cpu 2, cuda 1)")
       ->check(CLI::Range(0, 3));
-  bench->add_option("--neighbour-list", *nlist, "auto (the backend's default: cuda on with a strain-rate or SPS pass, else off) | on | off")
+  bench->add_option("--neighbour-list", *nlist, "auto (the backend's default: off) | on | off")
       ->check(CLI::IsMember({"auto", "on", "off"}));
   bench->add_option("--set", *sets, "key=value applied to every chosen benchmark's scene (after its own)");
   bench->add_flag("--list", *list, "List the benchmarks and their scenes");

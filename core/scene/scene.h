@@ -153,7 +153,7 @@ struct RunSpec {
   double coef_dt_min = 0.05;              // dt_min = coef_dt_min * h / c0
   std::optional<long> max_steps;          // stop after this many steps
   std::string backend = "auto";          // auto | cpu | cuda
-  std::string neighbour_list = "auto";   // auto (cuda: on with a strain-rate or SPS pass) | on | off
+  std::string neighbour_list = "auto";   // auto (the backend's default: off) | on | off
   int cell_reach = 0;                     // neighbour-grid cells per support; 0 = the backend's
   // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
   double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)

@@ -20,10 +20,12 @@ namespace breach {
 // The per-step neighbour list (core/neighbours/neighbour_list.h): the backend's default, or
 // forced on or off (scene key run.neighbour_list). A backend's default is a flag: "on for
 // scenes whose force evaluation walks the neighbours more than once" (a strain-rate or SPS
-// pass before the forces), off otherwise; true for CUDA, false for the CPU.
+// pass before the forces), off otherwise. False on both for now: on CUDA it pays (1.43x on
+// the 3.4 k Carbopol Poiseuille, 6 % on the 300 k gate; tests/benchmarks/README.md), and it
+// becomes the CUDA default once the gpu tests and memcheck have run with it.
 enum class NeighbourListMode { automatic, on, off };
-inline constexpr bool kCpuNeighbourListDefault = false;  // CpuExec::neighbour_list_default
-inline constexpr bool kCudaNeighbourListDefault = true;  // CudaExec::neighbour_list_default
+inline constexpr bool kCpuNeighbourListDefault = false;   // CpuExec::neighbour_list_default
+inline constexpr bool kCudaNeighbourListDefault = false;  // CudaExec::neighbour_list_default
 
 struct SolverSetup {
   int dim = 3;

@@ -99,9 +99,10 @@ TEST(NeighbourList, SymplecticAgreesWithTheCellQuery) {
   EXPECT_LE(max_dv, 1e-4 * vmax);
 }
 
-// run.neighbour_list = "auto": the CUDA backend lists the neighbours only where the force
-// evaluation walks them more than once (a strain-rate or SPS pass); the CPU never.
-TEST(NeighbourList, AutoListsOnCudaOnlyForSeveralWalks) {
+// run.neighbour_list = "auto": a backend whose flag is set lists the neighbours only where
+// the force evaluation walks them more than once (a strain-rate or SPS pass); "on" and "off"
+// override it. (Both backends' flags are false for now: core/solver/setup.h.)
+TEST(NeighbourList, AutoListsOnlyForSeveralWalks) {
   auto setup = [](const char* file, std::vector<std::string> sets) {
     sets.push_back("run.dp=0.03");
     const Scene scene = read_scene(testing::case_path(file), sets);
@@ -110,12 +111,12 @@ TEST(NeighbourList, AutoListsOnCudaOnlyForSeveralWalks) {
   const SolverSetup gel = setup("gate3d_carbopol.toml", {});
   const SolverSetup sps = setup("gate3d_water.toml", {"physics.viscosity=laminar+sps"});
   const SolverSetup water = setup("gate3d_water.toml", {"physics.viscosity=laminar"});
-  EXPECT_TRUE(uses_neighbour_list(gel, kCudaNeighbourListDefault));
-  EXPECT_TRUE(uses_neighbour_list(sps, kCudaNeighbourListDefault));
-  EXPECT_FALSE(uses_neighbour_list(water, kCudaNeighbourListDefault));
-  for (const SolverSetup* s : {&gel, &sps, &water}) EXPECT_FALSE(uses_neighbour_list(*s, kCpuNeighbourListDefault));
-  EXPECT_FALSE(uses_neighbour_list(setup("gate3d_carbopol.toml", {"run.neighbour_list=off"}), kCudaNeighbourListDefault));
-  EXPECT_TRUE(uses_neighbour_list(setup("gate3d_water.toml", {"run.neighbour_list=on"}), kCpuNeighbourListDefault));
+  EXPECT_TRUE(uses_neighbour_list(gel, true));
+  EXPECT_TRUE(uses_neighbour_list(sps, true));
+  EXPECT_FALSE(uses_neighbour_list(water, true));
+  for (const SolverSetup* s : {&gel, &sps, &water}) EXPECT_FALSE(uses_neighbour_list(*s, false));
+  EXPECT_FALSE(uses_neighbour_list(setup("gate3d_carbopol.toml", {"run.neighbour_list=off"}), true));
+  EXPECT_TRUE(uses_neighbour_list(setup("gate3d_water.toml", {"run.neighbour_list=on"}), false));
 }
 
 }  // namespace

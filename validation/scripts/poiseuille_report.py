@@ -110,6 +110,27 @@ def main():
                 hist.append(f"{label},{r['time']:.3f},{r['l2']:.5f},{r['uc']:.5f},{r['rho_min']:.2f},{r['rho_max']:.2f},"
                             f"{r['spacing']:.3f},{r['u_scatter']:.3e}")
         open(os.path.join(a.out, "poiseuille_history.csv"), "w").write("\n".join(hist) + "\n")
+        import matplotlib  # noqa: PLC0415
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt  # noqa: PLC0415
+        fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+        series = {}
+        for line in hist[1:]:
+            c = line.split(",")
+            series.setdefault(c[0], []).append((float(c[1]), float(c[2]), float(c[7])))
+        for label, rows in series.items():
+            t, l2, sc = map(np.array, zip(*rows))
+            ax1.plot(t, 100 * l2, ".-", ms=3, label=label)
+            ax2.semilogy(t[sc > 0], sc[sc > 0], ".-", ms=3, label=label)
+        ax1.axhline(3, color="k", lw=0.5, ls="--")
+        ax1.set_ylim(0, 20)
+        ax1.set_xlabel("t (s)")
+        ax1.set_ylabel("L2 error (% of exact centreline speed)")
+        ax2.set_xlabel("t (s)")
+        ax2.set_ylabel("scatter of u within sheared layers (m/s)")
+        ax1.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.out, "poiseuille_history.png"), dpi=120)
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
