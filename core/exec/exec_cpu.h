@@ -23,7 +23,7 @@ struct CpuExec {
   // (fewer candidates), the GPU from fewer, longer contiguous ranges.
   static constexpr int cell_reach = 2;
   static constexpr const char* name = "cpu";
-  // The per-step neighbour list (neighbour_list.h) is off by default, for every scene: with cells of h the
+  // The per-step neighbour list (neighbour_list.h) is off by default: with cells of h the
   // CPU's candidate tests are cheap and the list's memory traffic is not (measure with
   // `breach bench --neighbour-list on`).
   static constexpr bool neighbour_list_default = false;

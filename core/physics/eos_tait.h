@@ -3,8 +3,10 @@
 // (physics.background_pressure, default 0): uniform, it adds no force to a particle whose
 // support is full and ordered, and pushes a disordered one back apart; so it keeps a flow
 // without free surface (a periodic channel) out of tension, where particles would pair up
-// (the tensile instability; Morris et al. 1997 used one for their Poiseuille flows). A free
-// surface must keep p_b = 0 (the surface would be pulled outwards).
+// (the tensile instability; Morris et al. 1997 wrote p = c^2 rho, a background pressure of
+// c^2 rho0, for their Poiseuille flows). A free surface must keep p_b = 0 (the surface would
+// be pulled outwards). It does not cure the Carbopol channel's layer break-up
+// (validation/results/poiseuille_shear_instability.md).
 #pragma once
 
 #include <cmath>
