@@ -53,7 +53,9 @@ std::vector<Bench> benches() {
   };
   // One option at a time on dsph_107k (DBC, artificial viscosity, no DDT, Symplectic). The
   // disabled effects cost no instruction by construction (`if constexpr` in the passes, no
-  // buffer allocated): effect_base against effect_base_again bounds what "off" can cost.
+  // buffer allocated), except shifting, whose pair terms sit behind one branch on a pointer
+  // that is uniform across the pass: effect_base against effect_base_again bounds what "off"
+  // can cost.
   const std::vector<std::string> hb = {"physics.viscosity=laminar", "material.0.rheology=herschel-bulkley",
                                        "material.0.tau_y=57.12", "material.0.K=15.35", "material.0.n=0.42",
                                        "material.0.eta_max=1000"};
@@ -80,6 +82,8 @@ std::vector<Bench> benches() {
       {"effect_mdbc_nsv", "dambreak3d_dsph.toml",
        {"run.dp=0.011", "physics.boundary=mdbc", "physics.mdbc_slip=no-slip-viscous"}},
       {"effect_ghost", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.boundary=ghost"}},
+      {"effect_shifting", "dambreak3d_dsph.toml",
+       {"run.dp=0.011", "physics.shifting=nofixed", "physics.shifting_free_surface=2.75"}},
   };
   b.insert(b.end(), effects.begin(), effects.end());
   // N ~ dp^-3 on the DualSPHysics case, anchored at dsph_1m (1,027,126 particles at

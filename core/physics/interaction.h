@@ -33,6 +33,7 @@
 #include "core/neighbours/cell_grid.h"
 #include "core/neighbours/neighbour_list.h"
 #include "core/physics/eos_tait.h"
+#include "core/physics/shifting.h"
 #include "core/scene/scene.h"
 #include "rheology/any_law.h"
 
@@ -60,6 +61,11 @@ struct InteractionParams {
   // Boundary particles' velocities for the viscous terms (rule viscous_velocity_field), or
   // null: the viscous terms use vel_rho like the others.
   const Real4* viscous_velocity = nullptr;
+  // Particle shifting (core/physics/shifting.h): the mode, and where this pass writes grad C
+  // and div r per fluid particle; null in a pass whose result no integrator step reads (the
+  // Symplectic predictor's), and when shifting is off.
+  int shift_mode = kShiftNone;
+  Real4* shift = nullptr;
 };
 
 // A symmetric tensor per particle, six components xx, xy, xz, yy, yz, zz: the SPS stress
@@ -127,6 +133,9 @@ struct ForcePass {
     Vec3 acc{0, 0, 0}, acc_body{0, 0, 0};
     real drho = 0, ddt = 0, visc_max = 0;
     bool boundary_nb = false;
+    Vec3 grad_c{0, 0, 0};  // shifting only
+    real div_r = 0;
+    bool shift_off = false;
 
     auto pair = [&](int j, Vec3 r, real r2) {
       const Real4 pj4 = pos[j];
@@ -149,6 +158,15 @@ struct ForcePass {
       }
       drho += m_j * dot(vij, gw) * (rho_i / rho_j);
       const Vec3 acc_before = acc;
+      if (p.shift) {  // uniform across the pass: no divergence
+        if (shift_counts(p.shift_mode, cj)) {
+          const real vol = m_j / rho_j;
+          grad_c += vol * gw;
+          div_r -= vol * fr * r2;
+        } else {
+          shift_off = true;
+        }
+      }
 
       const real p_j = press[j];
       // A wall that takes its pressure from the fluid (mDBC, ghost) pushes and never pulls: in
@@ -247,6 +265,7 @@ struct ForcePass {
     }
     ace_drho[i] = Real4{acc.x, acc.y, acc.z, drho};
     visc_dt[i] = visc_max;
+    if (p.shift && fluid_i) p.shift[i] = shift_off ? shift_blocked() : Real4{grad_c.x, grad_c.y, grad_c.z, div_r};
     if (p.force_code != code_t(-2)) body_force[i] = Real4{acc_body.x, acc_body.y, acc_body.z, 0};
     if constexpr (Visc == ViscosityKind::non_newtonian)
       if (p.fda) nu_pair_max[i] = nu_pair;

@@ -55,6 +55,16 @@ const char* to_string(ViscousForm k) {
   return "?";
 }
 
+const char* to_string(ShiftingKind k) {
+  switch (k) {
+    case ShiftingKind::none: return "none";
+    case ShiftingKind::nobound: return "nobound";
+    case ShiftingKind::nofixed: return "nofixed";
+    case ShiftingKind::full: return "full";
+  }
+  return "?";
+}
+
 const char* to_string(ProbeKind k) {
   switch (k) {
     case ProbeKind::front: return "front";

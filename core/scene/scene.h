@@ -52,6 +52,9 @@ enum class IntegratorKind { verlet, symplectic };
 enum class ShearRateKind { sph, fda };
 enum class ViscousForm { morris, constitutive };
 enum class InitialDensity { hydrostatic, uniform };
+// Particle shifting (PHYSICS.md 6, Lind et al. 2012 / Skillen et al. 2013, DualSPHysics'
+// Shifting 0..3): which particles' concentration gradients count, and who is shifted.
+enum class ShiftingKind { none, nobound, nofixed, full };
 enum class ShapeKind { box, mesh };
 enum class ProbeKind { front, height, pressure, force };
 
@@ -144,6 +147,13 @@ struct PhysicsSpec {
   std::string wall_contact;
   double wall_contact_distance = 0.25;    // s_min of the clamp, in dp
   InitialDensity initial_density = InitialDensity::hydrostatic;
+  // Particle shifting: dr = A h |v| dt grad C (PHYSICS.md 6). A < 0 moves particles down the
+  // concentration gradient (DualSPHysics' ShiftCoef, default -2). free_surface: the threshold
+  // of div r below which a particle is not shifted (0: no free-surface test; DualSPHysics'
+  // ShiftTFS, suggested 1.5 in 2D and 2.75 in 3D).
+  ShiftingKind shifting = ShiftingKind::none;
+  double shifting_coefficient = -2.0;
+  double shifting_free_surface = 0.0;
 };
 
 struct RunSpec {
@@ -210,5 +220,6 @@ const char* to_string(IntegratorKind);
 const char* to_string(ProbeKind);
 const char* to_string(ShearRateKind);
 const char* to_string(ViscousForm);
+const char* to_string(ShiftingKind);
 
 }  // namespace breach

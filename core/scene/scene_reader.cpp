@@ -452,7 +452,8 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
                  "integrator", "verlet_steps", "verlet_filter", "cfl", "boundary", "initial_density", "shear_rate",
                  "viscous_form", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
-                 "wall_contact", "wall_contact_distance"});
+                 "wall_contact", "wall_contact_distance", "shifting", "shifting_coefficient",
+                 "shifting_free_surface"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
                                            {"cubic", KernelKind::cubic}};
   ph.kernel = opt_choice(p, "kernel", kernels).value_or(ph.kernel);
@@ -549,6 +550,28 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
     if (ph.boundary != "mdbc")
       fail(p.get("mdbc_slip"), p.key("mdbc_slip"), "only used with boundary = 'mdbc'");
     ph.mdbc_slip = *sl;
+  }
+
+  static const Choices<ShiftingKind> shifts{{"none", ShiftingKind::none},
+                                            {"nobound", ShiftingKind::nobound},
+                                            {"nofixed", ShiftingKind::nofixed},
+                                            {"full", ShiftingKind::full}};
+  ph.shifting = opt_choice(p, "shifting", shifts).value_or(ph.shifting);
+  if (const toml::node* n = p.get("shifting_coefficient")) {
+    const double v = number_of(*n, p.key("shifting_coefficient"), Range::any, "");
+    if (!(v < 0))
+      fail(n, p.key("shifting_coefficient"),
+           "expected a negative number A in dr = A h |v| dt grad C (DualSPHysics' ShiftCoef, default -2); "
+           "A >= 0 would crowd particles together, got " + repr(*n));
+    ph.shifting_coefficient = v;
+  }
+  if (const toml::node* n = p.get("shifting_free_surface")) {
+    const double v = number_of(*n, p.key("shifting_free_surface"), Range::any, "");
+    if (!(v >= 0 && v < dim_))
+      fail(n, p.key("shifting_free_surface"),
+           fmt::format("expected a threshold of div r in [0, {}) (the dimension; 0: no free-surface test; "
+                       "DualSPHysics suggests 1.5 in 2D, 2.75 in 3D), got {}", dim_, repr(*n)));
+    ph.shifting_free_surface = v;
   }
 
   static const Choices<ShearRateKind> rates{{"sph", ShearRateKind::sph}, {"fda", ShearRateKind::fda}};

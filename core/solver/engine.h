@@ -175,6 +175,7 @@ class Engine final : public EngineBase {
       }
     }
     if (s_.force_body >= 0) body_force_.resize(n_);
+    if (s_.shifting != ShiftingKind::none) shift_.resize(n_);  // grad C, div r (core/physics/shifting.h)
     boundary_ = make_boundary_module(s_.boundary, s_.boundary_options);
     if (uses_ghost_offsets(boundary_->prepare_kind())) {
       std::vector<Real4> g(n_, Real4{0, 0, 0, 0});
@@ -219,7 +220,7 @@ class Engine final : public EngineBase {
                     nl_index_.bytes() + nl_count_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
-                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes();
+                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes();
     return n_ ? b / n_ : 0;
   }
 
@@ -242,7 +243,7 @@ class Engine final : public EngineBase {
       const bool euler = verlet_counter_ >= s_.verlet_steps || r.dt_viscous;
       if (euler) verlet_counter_ = 0;
       VerletUpdate u{coefficients(dt), euler, real(s_.verlet_filter), pos_.data(), vel_rho_.data(), vel_rho_prev_.data(),
-                     ace_drho_.data()};
+                     ace_drho_.data(), shift_out(), shift_params()};
       Exec::for_each(n_, u);
       wall_contact(u.c);
       r.dt = dt;
@@ -255,14 +256,16 @@ class Engine final : public EngineBase {
       pos0_.copy_from(pos_);
       vel_rho0_.copy_from(vel_rho_);
       const StepCoefficients c = coefficients(dt);
+      shift_pass_ = false;  // shifting is taken at n + 1/2 and applied by the corrector only
       force_(*this);
       dt_terms(0);
       Exec::for_each(n_, SymplecticPredictor{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(),
                                              pos_.data(), vel_rho_.data()});
+      shift_pass_ = true;
       force_(*this);
       dt_terms(1);
       Exec::for_each(n_, SymplecticCorrector{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(),
-                                             pos_.data(), vel_rho_.data()});
+                                             pos_.data(), vel_rho_.data(), shift_out(), shift_params()});
       wall_contact(c);
       real m[2 * passes::DtTerms::K];
       Exec::to_host(m, limits_.data(), sizeof(m));  // the step's one device-to-host read
@@ -401,6 +404,18 @@ class Engine final : public EngineBase {
 
   GridView grid() const { return cells_.view(); }
 
+  // Particle shifting (core/physics/shifting.h): the force pass's grad C / div r buffer, or
+  // null when shifting is off; and its parameters for the integrator.
+  Real4* shift_out() { return shift_.size() ? shift_.data() : nullptr; }
+  ShiftParams shift_params() const {
+    ShiftParams p;
+    p.coef_h = real(s_.shifting_coefficient * s_.h);
+    p.tfs = real(s_.shifting_free_surface);
+    p.dim = real(s_.dim);
+    p.max_step = real(0.1 * s_.dp);
+    return p;
+  }
+
   // Neighbour search: key by cell, stable sort, permute the fields, cell ranges.
   void sort_particles() {
     cells_.sort(pos_.data(), n_);
@@ -476,7 +491,7 @@ class Engine final : public EngineBase {
     return c;
   }
 
-  InteractionParams interaction_params() const {
+  InteractionParams interaction_params() {
     InteractionParams p;
     p.grid = grid();
     p.nl = neighbour_list();
@@ -502,6 +517,8 @@ class Engine final : public EngineBase {
     p.constitutive = s_.viscous_form == ViscousForm::constitutive;
     p.force_code = s_.force_body >= 0 ? code_t(kBodyBase + s_.force_body) : code_t(-2);
     p.viscous_velocity = viscous_vel_.size() ? viscous_vel_.data() : nullptr;
+    p.shift_mode = int(s_.shifting);
+    p.shift = shift_pass_ ? shift_out() : nullptr;
     return p;
   }
 
@@ -685,6 +702,8 @@ class Engine final : public EngineBase {
   Buffer<Exec, real> press_, visc_dt_, nu_, rate_, limits_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_, nl_index_, nl_count_;
   bool use_list_ = false;
+  bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)
+  Buffer<Exec, Real4> shift_;
   std::uint32_t list_capacity_ = 0;
   Buffer<Exec, std::int32_t> flags_, contact_count_;
   Buffer<Exec, SymTensor> sps_;

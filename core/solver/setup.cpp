@@ -31,6 +31,9 @@ std::vector<std::string> SolverSetup::active_effects() const {
               (boundary == "mdbc" ? std::string("(") + kMdbcSlipNames[boundary_options.slip] + ")" : std::string()));
   if (!wall_tension) e.push_back("wall_tension:none");
   if (wall_contact_distance > 0) e.push_back("wall_contact:clamp");
+  if (shifting != ShiftingKind::none)
+    e.push_back(fmt::format("shifting:{}(A={:g},tfs={:g})", to_string(shifting), shifting_coefficient,
+                            shifting_free_surface));
   if (verlet_filter > 0) e.push_back(fmt::format("verlet_filter:{:g}", verlet_filter));
   if (background_pressure > 0) e.push_back(fmt::format("background_pressure:{:g}Pa", background_pressure));
   if (kernel == KernelKind::cubic) e.push_back("tensile_correction");
@@ -55,6 +58,9 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.rho0 = mat.density;
   s.gamma = ph.gamma;
   s.background_pressure = ph.background_pressure;
+  s.shifting = ph.shifting;
+  s.shifting_coefficient = ph.shifting_coefficient;
+  s.shifting_free_surface = ph.shifting_free_surface;
   s.gravity = ph.gravity;
   const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] +
                              s.gravity[2] * s.gravity[2]);
@@ -218,6 +224,7 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
     b += 16;
   if (s.force_body >= 0) b += 16;        // force probe accumulator
   if (s.wall_contact_distance > 0) b += 4;  // the wall-contact clamp's counter
+  if (s.shifting != ShiftingKind::none) b += 16;  // grad C and div r of the shifting pass
   if (s.non_newtonian) {
     b += 4;  // apparent viscosity (per particle, or the per-pair maximum with FDA)
     if (s.shear_rate == ShearRateKind::sph) {

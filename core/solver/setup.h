@@ -68,6 +68,11 @@ struct SolverSetup {
   // physics.wall_contact: the no-penetration clamp's s_min in m (0: off);
   // boundaries/contact/wall_contact.h
   double wall_contact_distance = 0;
+  // physics.shifting (PHYSICS.md 6; core/physics/shifting.h): the mode, A and the
+  // free-surface threshold of div r (0: none).
+  ShiftingKind shifting = ShiftingKind::none;
+  double shifting_coefficient = -2.0;
+  double shifting_free_surface = 0.0;
   // mdbc: x_ghost - x_b per particle (index = particle id; zero for fluid), from
   // boundaries/normals (CGAL); empty for modules that need no ghost nodes.
   std::vector<std::array<float, 3>> ghost_offset;

@@ -6,6 +6,7 @@
 
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
+#include "core/physics/shifting.h"
 
 namespace breach {
 
@@ -76,6 +77,8 @@ struct VerletUpdate {
   Real4* vel_rho;       // in: level n; out: level n+1
   Real4* vel_rho_prev;  // in: level n-1; out: level n
   const Real4* ace_drho;
+  const Real4* shift = nullptr;  // this step's grad C and div r (core/physics/shifting.h), or null
+  ShiftParams shifting{};
 
   BREACH_HD void operator()(int i) const {
     Real4 p = pos[i];
@@ -98,6 +101,12 @@ struct VerletUpdate {
       p.x += dt * v.x + half_dt2 * f.x;
       p.y += dt * v.y + half_dt2 * f.y;
       p.z += dt * v.z + half_dt2 * f.z;
+      if (shift) {
+        const Vec3 d = shift_displacement(shifting, shift[i], xyz(v), dt);
+        p.x += d.x;
+        p.y += d.y;
+        p.z += d.z;
+      }
       apply_domain(c.domain, p, out);
     } else {
       const real rho = euler ? v.w + dt * a.w : vp.w + real(2) * dt * a.w;
@@ -157,6 +166,8 @@ struct SymplecticCorrector {
   const Real4* ace_drho;  // at n + 1/2
   Real4* pos;
   Real4* vel_rho;         // in: n + 1/2 (density used in epsilon); out: n + 1
+  const Real4* shift = nullptr;  // grad C and div r at n + 1/2 (core/physics/shifting.h), or null
+  ShiftParams shifting{};
 
   BREACH_HD void operator()(int i) const {
     Real4 p = pos0[i];
@@ -175,6 +186,12 @@ struct SymplecticCorrector {
       p.x += real(0.5) * dt * (v0.x + out.x);
       p.y += real(0.5) * dt * (v0.y + out.y);
       p.z += real(0.5) * dt * (v0.z + out.z);
+      if (shift) {  // with the velocity at n + 1/2, where grad C was taken
+        const Vec3 d = shift_displacement(shifting, shift[i], xyz(vel_rho[i]), dt);
+        p.x += d.x;
+        p.y += d.y;
+        p.z += d.z;
+      }
       apply_domain(c.domain, p, out);
     } else {
       out = Real4{0, 0, 0, rmax(rho, c.rho0)};

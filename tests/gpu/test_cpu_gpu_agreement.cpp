@@ -98,7 +98,11 @@ INSTANTIATE_TEST_SUITE_P(
         // 6); the GPU run with the clamp differed from the CPU by the same 7.3e-4 and 0.14.
         std::vector<std::string>{"physics.boundary=mdbc", "physics.mdbc_slip=no-slip-viscous",
                                  "physics.viscosity=laminar", "physics.wall_contact=none"},
-        std::vector<std::string>{"physics.boundary=ghost", "physics.viscosity=laminar", "physics.integrator=verlet"}));
+        std::vector<std::string>{"physics.boundary=ghost", "physics.viscosity=laminar", "physics.integrator=verlet"},
+        // Particle shifting (core/physics/shifting.h) with its free-surface test, Symplectic and
+        // Verlet (the corrector's and the leapfrog's update).
+        std::vector<std::string>{"physics.shifting=nofixed", "physics.shifting_free_surface=2.75"},
+        std::vector<std::string>{"physics.shifting=full", "physics.integrator=verlet"}));
 
 // Non-Newtonian: every law, both shear-rate estimators and both stress forms, on the 3D
 // Carbopol gate scene with its [[material]] block replaced by the law's.

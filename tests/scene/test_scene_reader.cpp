@@ -496,6 +496,10 @@ const BadCase kBadCases[] = {
      "expected an integer >= 0 and <= 3, got 4"},
     {"wall_contact_distance_too_large.toml", {}, nullptr, 17, "physics.wall_contact_distance",
      "expected a distance in dp in (0, 0.5] (fluid rests 0.5 dp off a wall), got 0.7"},
+    {"shifting_positive_coefficient.toml", {}, nullptr, 17, "physics.shifting_coefficient",
+     "expected a negative number A in dr = A h |v| dt grad C"},
+    {"shifting_free_surface_too_large.toml", {}, nullptr, 17, "physics.shifting_free_surface",
+     "expected a threshold of div r in [0, 2)"},
 };
 
 TEST(SceneReader, MalformedScenes) {
