@@ -78,13 +78,13 @@ struct CudaExec {
   static constexpr const char* name = "cuda";
   static constexpr int block_size = detail::kBlockSize;
   // The per-step neighbour list (neighbour_list.h) where the force evaluation walks the
-  // neighbours more than once (setup.h, several_neighbour_walks): off by default until the
-  // gpu tests have run with it. Measured on an H100: with one walk no gain at 107 k
+  // neighbours more than once (setup.h, several_neighbour_walks): on by default there (the
+  // gpu tests and memcheck ran with it, session 8). Measured on an H100: with one walk no gain at 107 k
   // particles (1.030 against 1.042 ms per step) and 23 % slower at 1 M (8.70 against 6.72
   // ms; gpu-h100-2026-12-13); with a strain-rate pass 6 % faster on the 300 k Carbopol gate
   // (4.659 against 4.977 ms, s5c) and 1.43x on the 3.4 k Carbopol Poiseuille (0.230 against
   // 0.330 ms, s7).
-  static constexpr bool neighbour_list_default = false;
+  static constexpr bool neighbour_list_default = true;  // = kCudaNeighbourListDefault (setup.h; engine_cuda.cu checks)
 
   template <class F>
   static void for_each(std::int64_t n, F f) {

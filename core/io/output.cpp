@@ -439,6 +439,9 @@ void write_checkpoint(const std::string& path, const EngineState& st, const std:
     if (!st.velocity_density_prev.empty())
       write_dataset(f.get(), "velocity_density_prev", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT,
                     st.velocity_density_prev.data(), n, 4, "m/s, kg/m^3", path);
+    if (!st.position_carry.empty())
+      write_dataset(f.get(), "position_carry", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, st.position_carry.data(), n, 4,
+                    "m (rounding remainders of the positions)", path);
     write_dataset(f.get(), "id", H5T_STD_U32LE, H5T_NATIVE_UINT32, st.id.data(), n, 1, nullptr, path);
     write_dataset(f.get(), "snapshot_times", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, snapshot_times.data(),
                   snapshot_times.size(), 1, "s", path);
@@ -471,6 +474,8 @@ EngineState read_checkpoint(const std::string& path, std::vector<double>& snapsh
   st.velocity_density = read_dataset<Real4>(f.get(), "velocity_density", H5T_NATIVE_FLOAT, 1, path);
   if (H5Lexists(f.get(), "velocity_density_prev", H5P_DEFAULT) > 0)
     st.velocity_density_prev = read_dataset<Real4>(f.get(), "velocity_density_prev", H5T_NATIVE_FLOAT, 1, path);
+  if (H5Lexists(f.get(), "position_carry", H5P_DEFAULT) > 0)
+    st.position_carry = read_dataset<Real4>(f.get(), "position_carry", H5T_NATIVE_FLOAT, 1, path);
   st.id = read_dataset<std::uint32_t>(f.get(), "id", H5T_NATIVE_UINT32, 1, path);
   snapshot_times = read_dataset<double>(f.get(), "snapshot_times", H5T_NATIVE_DOUBLE, 1, path);
   return st;

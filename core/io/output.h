@@ -91,6 +91,7 @@ struct EngineState {
   long step = 0;
   int verlet_counter = 0;
   std::vector<Real4> position, velocity_density, velocity_density_prev;  // prev: Verlet only
+  std::vector<Real4> position_carry;  // the positions' rounding remainders (run.position_update = "compensated")
   std::vector<std::uint32_t> id;
 };
 

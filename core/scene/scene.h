@@ -164,6 +164,9 @@ struct RunSpec {
   std::optional<long> max_steps;          // stop after this many steps
   std::string backend = "auto";          // auto | cpu | cuda
   std::string neighbour_list = "auto";   // auto (the backend's default: off) | on | off
+  // "compensated": float32 positions with a Kahan remainder per particle (integrators.h,
+  // add_compensated); "plain": float32 positions alone (16 bytes per particle less)
+  std::string position_update = "compensated";
   int cell_reach = 0;                     // neighbour-grid cells per support; 0 = the backend's
   // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
   double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)

@@ -176,6 +176,10 @@ class Engine final : public EngineBase {
     }
     if (s_.force_body >= 0) body_force_.resize(n_);
     if (s_.shifting != ShiftingKind::none) shift_.resize(n_);  // grad C, div r (core/physics/shifting.h)
+    if (s_.compensated_positions) {  // the positions' rounding remainders (integrators.h)
+      pos_carry_.resize(n_);
+      Exec::fill_bytes(pos_carry_.data(), 0, pos_carry_.bytes());
+    }
     boundary_ = make_boundary_module(s_.boundary, s_.boundary_options);
     if (uses_ghost_offsets(boundary_->prepare_kind())) {
       std::vector<Real4> g(n_, Real4{0, 0, 0, 0});
@@ -220,7 +224,7 @@ class Engine final : public EngineBase {
                     nl_index_.bytes() + nl_count_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
-                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes();
+                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes();
     return n_ ? b / n_ : 0;
   }
 
@@ -243,7 +247,7 @@ class Engine final : public EngineBase {
       const bool euler = verlet_counter_ >= s_.verlet_steps || r.dt_viscous;
       if (euler) verlet_counter_ = 0;
       VerletUpdate u{coefficients(dt), euler, real(s_.verlet_filter), pos_.data(), vel_rho_.data(), vel_rho_prev_.data(),
-                     ace_drho_.data(), shift_out(), shift_params()};
+                     ace_drho_.data(), shift_out(), shift_params(), carry()};
       Exec::for_each(n_, u);
       wall_contact(u.c);
       r.dt = dt;
@@ -260,12 +264,12 @@ class Engine final : public EngineBase {
       force_(*this);
       dt_terms(0);
       Exec::for_each(n_, SymplecticPredictor{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(),
-                                             pos_.data(), vel_rho_.data()});
+                                             pos_.data(), vel_rho_.data(), carry()});
       shift_pass_ = true;
       force_(*this);
       dt_terms(1);
       Exec::for_each(n_, SymplecticCorrector{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(),
-                                             pos_.data(), vel_rho_.data(), shift_out(), shift_params()});
+                                             pos_.data(), vel_rho_.data(), shift_out(), shift_params(), carry()});
       wall_contact(c);
       real m[2 * passes::DtTerms::K];
       Exec::to_host(m, limits_.data(), sizeof(m));  // the step's one device-to-host read
@@ -290,6 +294,7 @@ class Engine final : public EngineBase {
     st.position = pos_.download();
     st.velocity_density = vel_rho_.download();
     if (vel_rho_prev_.size()) st.velocity_density_prev = vel_rho_prev_.download();
+    if (pos_carry_.size()) st.position_carry = pos_carry_.download();
     st.id = id_.download();
     return st;
   }
@@ -306,6 +311,10 @@ class Engine final : public EngineBase {
     pos_.upload(st.position);
     vel_rho_.upload(st.velocity_density);
     if (vel_rho_prev_.size()) vel_rho_prev_.upload(st.velocity_density_prev);
+    if (pos_carry_.size()) {  // a checkpoint without remainders (plain, or older) starts from 0
+      if (st.position_carry.size() == n_) pos_carry_.upload(st.position_carry);
+      else Exec::fill_bytes(pos_carry_.data(), 0, pos_carry_.bytes());
+    }
     id_.upload(st.id);
     if (ghost_.size()) {  // the ghost offsets follow the restored particle order
       std::vector<Real4> g(n_);
@@ -407,6 +416,8 @@ class Engine final : public EngineBase {
   // Particle shifting (core/physics/shifting.h): the force pass's grad C / div r buffer, or
   // null when shifting is off; and its parameters for the integrator.
   Real4* shift_out() { return shift_.size() ? shift_.data() : nullptr; }
+  // The positions' rounding remainders (run.position_update), or null.
+  Real4* carry() { return pos_carry_.size() ? pos_carry_.data() : nullptr; }
   ShiftParams shift_params() const {
     ShiftParams p;
     p.coef_h = real(s_.shifting_coefficient * s_.h);
@@ -423,6 +434,7 @@ class Engine final : public EngineBase {
     cells_.permute(vel_rho_, tmp4_);
     if (vel_rho_prev_.size()) cells_.permute(vel_rho_prev_, tmp4_);
     if (ghost_.size()) cells_.permute(ghost_, tmp4_);
+    if (pos_carry_.size()) cells_.permute(pos_carry_, tmp4_);
     cells_.permute(id_, tmp_u32_);
     if (use_list_) {
       GridView g = grid();
@@ -703,7 +715,7 @@ class Engine final : public EngineBase {
   Buffer<Exec, std::uint32_t> id_, tmp_u32_, nl_index_, nl_count_;
   bool use_list_ = false;
   bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)
-  Buffer<Exec, Real4> shift_;
+  Buffer<Exec, Real4> shift_, pos_carry_;
   std::uint32_t list_capacity_ = 0;
   Buffer<Exec, std::int32_t> flags_, contact_count_;
   Buffer<Exec, SymTensor> sps_;

@@ -4,6 +4,9 @@
 
 namespace breach {
 
+static_assert(CpuExec::neighbour_list_default == kCpuNeighbourListDefault,
+              "setup.h's kCpuNeighbourListDefault (what `breach check` reports) must match the CPU backend");
+
 template class Engine<CpuExec>;
 
 std::unique_ptr<EngineBase> make_engine_cpu(const SolverSetup& setup, const ParticleSet& particles) {

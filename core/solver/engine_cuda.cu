@@ -5,6 +5,9 @@
 
 namespace breach {
 
+static_assert(CudaExec::neighbour_list_default == kCudaNeighbourListDefault,
+              "setup.h's kCudaNeighbourListDefault (what `breach check` reports) must match the CUDA backend");
+
 template class Engine<CudaExec>;
 
 std::unique_ptr<EngineBase> make_engine_cuda(const SolverSetup& setup, const ParticleSet& particles) {

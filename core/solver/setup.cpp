@@ -34,6 +34,7 @@ std::vector<std::string> SolverSetup::active_effects() const {
   if (shifting != ShiftingKind::none)
     e.push_back(fmt::format("shifting:{}(A={:g},tfs={:g})", to_string(shifting), shifting_coefficient,
                             shifting_free_surface));
+  if (!compensated_positions) e.push_back("position_update:plain");
   if (verlet_filter > 0) e.push_back(fmt::format("verlet_filter:{:g}", verlet_filter));
   if (background_pressure > 0) e.push_back(fmt::format("background_pressure:{:g}Pa", background_pressure));
   if (kernel == KernelKind::cubic) e.push_back("tensile_correction");
@@ -165,6 +166,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.max_out_fraction = scene.run.max_out_fraction;
   s.dt_collapse_steps = scene.run.dt_collapse_steps;
   s.cell_reach = scene.run.cell_reach;
+  s.compensated_positions = scene.run.position_update == "compensated";
   s.neighbour_list = scene.run.neighbour_list == "on"    ? NeighbourListMode::on
                      : scene.run.neighbour_list == "off" ? NeighbourListMode::off
                                                          : NeighbourListMode::automatic;
@@ -225,6 +227,7 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
   if (s.force_body >= 0) b += 16;        // force probe accumulator
   if (s.wall_contact_distance > 0) b += 4;  // the wall-contact clamp's counter
   if (s.shifting != ShiftingKind::none) b += 16;  // grad C and div r of the shifting pass
+  if (s.compensated_positions) b += 16;  // the positions' rounding remainders
   if (s.non_newtonian) {
     b += 4;  // apparent viscosity (per particle, or the per-pair maximum with FDA)
     if (s.shear_rate == ShearRateKind::sph) {

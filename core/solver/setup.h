@@ -20,12 +20,11 @@ namespace breach {
 // The per-step neighbour list (core/neighbours/neighbour_list.h): the backend's default, or
 // forced on or off (scene key run.neighbour_list). A backend's default is a flag: "on for
 // scenes whose force evaluation walks the neighbours more than once" (a strain-rate or SPS
-// pass before the forces), off otherwise. False on both for now: on CUDA it pays (1.43x on
-// the 3.4 k Carbopol Poiseuille, 6 % on the 300 k gate; tests/benchmarks/README.md), and it
-// becomes the CUDA default once the gpu tests and memcheck have run with it.
+// pass before the forces), off otherwise. On for CUDA, where it pays (1.43x on the 3.4 k
+// Carbopol Poiseuille, 6 % on the 300 k gate; tests/benchmarks/README.md); off for the CPU.
 enum class NeighbourListMode { automatic, on, off };
 inline constexpr bool kCpuNeighbourListDefault = false;   // CpuExec::neighbour_list_default
-inline constexpr bool kCudaNeighbourListDefault = false;  // CudaExec::neighbour_list_default
+inline constexpr bool kCudaNeighbourListDefault = true;   // CudaExec::neighbour_list_default
 
 struct SolverSetup {
   int dim = 3;
@@ -84,6 +83,9 @@ struct SolverSetup {
   // backend's default (2 on both). A tuning knob for `breach bench --cell-reach`.
   int cell_reach = 0;
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
+  // run.position_update: positions carry their rounding remainder (integrators.h,
+  // add_compensated); false: plain float32 additions.
+  bool compensated_positions = true;
   // Extra cell edge as a fraction of 2h; < 0: 0.05 with the neighbour list (its skin), 0
   // without. Tests set it to compare list and cell queries on the same grid.
   double grid_skin = -1;

@@ -52,13 +52,38 @@ struct StepCoefficients {
   BodyKinematics bodies;
 };
 
+// Compensated (Kahan) addition of a position increment d to a float32 coordinate x, with
+// `carry` the rounding remainder of earlier additions. A viscous-limited run moves particles
+// by a few ulps of their coordinate per step (the Carbopol channel at b/40: 10 ulps at
+// x = 0.04 m), and plain rounding gives each binade of x a different systematic speed error
+// (up to 5 % there), which shears a uniform layer apart; with the carry the accumulated
+// position is exact to about a float32 ulp of the increment. t - x is exact here
+// (|d + carry| << |x|: Sterbenz), so the new carry is the exact rounding error.
+BREACH_HD void add_compensated(real& x, real d, real& carry) {
+  const real y = d + carry;
+  const real t = x + y;
+  carry = y - (t - x);
+  x = t;
+}
+
+// p += d, compensated when carry is not null (the particle's remainder; xyz).
+BREACH_HD void add_position(Real4& p, Vec3 d, Real4* carry) {
+  if (carry) {
+    add_compensated(p.x, d.x, carry->x);
+    add_compensated(p.y, d.y, carry->y);
+    add_compensated(p.z, d.z, carry->z);
+  } else {
+    p.x += d.x;
+    p.y += d.y;
+    p.z += d.z;
+  }
+}
+
 // Moves body particles by their body's displacement, sets their velocity.
-BREACH_HD void move_boundary(const StepCoefficients& c, code_t code, Real4& p, Real4& v) {
+BREACH_HD void move_boundary(const StepCoefficients& c, code_t code, Real4& p, Real4& v, Real4* carry = nullptr) {
   if (is_body(code)) {
     const int b = code - kBodyBase;
-    p.x += c.bodies.delta[b].x;
-    p.y += c.bodies.delta[b].y;
-    p.z += c.bodies.delta[b].z;
+    add_position(p, c.bodies.delta[b], carry);
     v.x = c.bodies.velocity[b].x;
     v.y = c.bodies.velocity[b].y;
     v.z = c.bodies.velocity[b].z;
@@ -79,11 +104,14 @@ struct VerletUpdate {
   const Real4* ace_drho;
   const Real4* shift = nullptr;  // this step's grad C and div r (core/physics/shifting.h), or null
   ShiftParams shifting{};
+  Real4* carry = nullptr;        // position rounding remainders (add_compensated), or null: plain
 
   BREACH_HD void operator()(int i) const {
     Real4 p = pos[i];
     const code_t code = code_of(p);
     if (code == kOut) return;
+    Real4 rem = carry ? carry[i] : Real4{0, 0, 0, 0};
+    Real4* cr = carry ? &rem : nullptr;
     const Real4 v = vel_rho[i];
     const Real4 vp = vel_rho_prev[i];
     const Real4 a = ace_drho[i];
@@ -98,20 +126,14 @@ struct VerletUpdate {
                     vp.w + real(2) * dt * a.w};
       }
       const real half_dt2 = real(0.5) * dt * dt;
-      p.x += dt * v.x + half_dt2 * f.x;
-      p.y += dt * v.y + half_dt2 * f.y;
-      p.z += dt * v.z + half_dt2 * f.z;
-      if (shift) {
-        const Vec3 d = shift_displacement(shifting, shift[i], xyz(v), dt);
-        p.x += d.x;
-        p.y += d.y;
-        p.z += d.z;
-      }
+      Vec3 d{dt * v.x + half_dt2 * f.x, dt * v.y + half_dt2 * f.y, dt * v.z + half_dt2 * f.z};
+      if (shift) d = d + shift_displacement(shifting, shift[i], xyz(v), dt);
+      add_position(p, d, cr);
       apply_domain(c.domain, p, out);
     } else {
       const real rho = euler ? v.w + dt * a.w : vp.w + real(2) * dt * a.w;
       out = Real4{0, 0, 0, rmax(rho, c.rho0)};
-      move_boundary(c, code, p, out);
+      move_boundary(c, code, p, out, cr);
       if (is_body(code)) apply_domain(c.domain, p, out);  // fixed walls never move
     }
     // The Robert-Asselin filter (Robert 1966, Asselin 1972) on a leapfrog step: the level n
@@ -126,6 +148,7 @@ struct VerletUpdate {
     vel_rho_prev[i] = keep;
     vel_rho[i] = out;
     pos[i] = p;
+    if (carry) carry[i] = rem;
   }
 };
 
@@ -137,6 +160,7 @@ struct SymplecticPredictor {
   const Real4* ace_drho;
   Real4* pos;
   Real4* vel_rho;
+  const Real4* carry = nullptr;  // position rounding remainders (add_compensated), or null
 
   BREACH_HD void operator()(int i) const {
     const Real4 p0 = pos0[i];
@@ -147,7 +171,10 @@ struct SymplecticPredictor {
     const real hdt = real(0.5) * c.dt;
     if (is_fluid(code)) {
       const Vec3 f = xyz(a) + c.gravity;
-      Real4 p{p0.x + hdt * v0.x, p0.y + hdt * v0.y, p0.z + hdt * v0.z, p0.w};
+      // The half-step position is not kept, so its rounding is not carried on, but it starts
+      // from the carried position.
+      const Real4 c0 = carry ? carry[i] : Real4{0, 0, 0, 0};
+      Real4 p{p0.x + (hdt * v0.x + c0.x), p0.y + (hdt * v0.y + c0.y), p0.z + (hdt * v0.z + c0.z), p0.w};
       Real4 v{v0.x + hdt * f.x, v0.y + hdt * f.y, v0.z + hdt * f.z, v0.w + hdt * a.w};
       pos[i] = p;  // no domain test at the half step; the corrector decides
       vel_rho[i] = v;
@@ -168,11 +195,14 @@ struct SymplecticCorrector {
   Real4* vel_rho;         // in: n + 1/2 (density used in epsilon); out: n + 1
   const Real4* shift = nullptr;  // grad C and div r at n + 1/2 (core/physics/shifting.h), or null
   ShiftParams shifting{};
+  Real4* carry = nullptr;        // position rounding remainders (add_compensated), or null: plain
 
   BREACH_HD void operator()(int i) const {
     Real4 p = pos0[i];
     const code_t code = code_of(p);
     if (code == kOut) return;
+    Real4 rem = carry ? carry[i] : Real4{0, 0, 0, 0};
+    Real4* cr = carry ? &rem : nullptr;
     const Real4 v0 = vel_rho0[i];
     const Real4 a = ace_drho[i];
     const real rho_half = vel_rho[i].w;
@@ -183,23 +213,19 @@ struct SymplecticCorrector {
     if (is_fluid(code)) {
       const Vec3 f = xyz(a) + c.gravity;
       out = Real4{v0.x + dt * f.x, v0.y + dt * f.y, v0.z + dt * f.z, rho};
-      p.x += real(0.5) * dt * (v0.x + out.x);
-      p.y += real(0.5) * dt * (v0.y + out.y);
-      p.z += real(0.5) * dt * (v0.z + out.z);
-      if (shift) {  // with the velocity at n + 1/2, where grad C was taken
-        const Vec3 d = shift_displacement(shifting, shift[i], xyz(vel_rho[i]), dt);
-        p.x += d.x;
-        p.y += d.y;
-        p.z += d.z;
-      }
+      Vec3 d{real(0.5) * dt * (v0.x + out.x), real(0.5) * dt * (v0.y + out.y), real(0.5) * dt * (v0.z + out.z)};
+      // shifting with the velocity at n + 1/2, where grad C was taken
+      if (shift) d = d + shift_displacement(shifting, shift[i], xyz(vel_rho[i]), dt);
+      add_position(p, d, cr);
       apply_domain(c.domain, p, out);
     } else {
       out = Real4{0, 0, 0, rmax(rho, c.rho0)};
-      move_boundary(c, code, p, out);
+      move_boundary(c, code, p, out, cr);
       if (is_body(code)) apply_domain(c.domain, p, out);  // fixed walls never move
     }
     pos[i] = p;
     vel_rho[i] = out;
+    if (carry) carry[i] = rem;
   }
 };
 
