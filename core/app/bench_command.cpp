@@ -82,6 +82,7 @@ std::vector<Bench> benches() {
       {"effect_mdbc_nsv", "dambreak3d_dsph.toml",
        {"run.dp=0.011", "physics.boundary=mdbc", "physics.mdbc_slip=no-slip-viscous"}},
       {"effect_ghost", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.boundary=ghost"}},
+      {"effect_plain_positions", "dambreak3d_dsph.toml", {"run.dp=0.011", "run.position_update=plain"}},
       {"effect_shifting", "dambreak3d_dsph.toml",
        {"run.dp=0.011", "physics.shifting=nofixed", "physics.shifting_free_surface=2.75"}},
   };

@@ -146,6 +146,44 @@ TEST(Poiseuille, CarbopolHerschelBulkleyReported) {
   EXPECT_GT(uc, 0.5 * ue);
 }
 
+// The power-law fluid of cases/poiseuille2d_powerlaw.toml (the Carbopol's K and n without
+// its yield stress; PHYSICS.md 12.1 with tau_y = 0), DBC walls, at dp = 5 mm (b/10) to 1 s:
+// steady from 0.6 s (L2 0.0253 at 0.6 s, 0.0257 at 1 s, 0.0255 at 2 s). Issue 3's 2 % needs
+// b/20 (1.2 %, validation/results/poiseuille_shear_instability.md); this bound catches a
+// regression.
+TEST(Poiseuille, PowerLawAtTenthOfHalfWidth) {
+  const Scene scene = read_scene(testing::case_path("poiseuille2d_powerlaw.toml"),
+                                 {"output.snapshot_interval=0", "run.dp=0.005", "run.t_end=1.0"});
+  RunOptions opt;
+  opt.out_dir = testing::temp_dir("run");
+  opt.backend = "cpu";
+  opt.quiet = true;
+  const double K = 15.35, n = 0.42, b = 0.05;
+  double l2 = 0, umax = 0, ue = 0;
+  const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup& s) {
+    if (e.time() < s.t_end - 1e-9) return;
+    const HostSnapshot snap = e.snapshot();
+    const double G = s.rho0 * s.gravity[0];
+    ue = hb_poiseuille(0, 0, K, n, G, b);
+    double sum2 = 0;
+    std::size_t cnt = 0;
+    for (std::size_t i = 0; i < snap.size(); ++i) {
+      if (snap.code[i] != kFluid) continue;
+      const double z = snap.position[i].z, u = snap.velocity_density[i].x;
+      sum2 += std::pow(u - hb_poiseuille(z, 0, K, n, G, b), 2);
+      umax = std::max(umax, u);
+      ++cnt;
+    }
+    l2 = std::sqrt(sum2 / double(cnt)) / ue;
+  }));
+  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_EQ(r.particles_out, 0);
+  std::printf("Poiseuille (power law, DBC, SPH rate, Morris, dp = b/10, t = 1 s): L2 error %.4f of the exact "
+              "centreline speed; fastest particle %.5f m/s vs exact centreline %.5f\n",
+              l2, umax, ue);
+  EXPECT_LT(l2, 0.03);
+}
+
 }  // namespace
 }  // namespace breach
 
