@@ -100,50 +100,64 @@ double hb_poiseuille(double z, double tau_y, double K, double n, double G, doubl
   return y <= y0 ? c * std::pow(b - y0, e) : c * (std::pow(b - y0, e) - std::pow(y - y0, e));
 }
 
-// The paper's Carbopol in a body-force driven channel (cases/poiseuille2d_carbopol.toml),
-// here at dp = 5 mm (b/10) for 2 s, so that CI affords it; finer runs are recorded in
-// validation/results (README.md). Reports the L2 error of the profile against the exact
-// Herschel-Bulkley solution and the plug half-width (the largest |z| of a particle layer
-// moving at >= 97 % of the centreline speed) against tau_y / G.
-TEST(Poiseuille, CarbopolHerschelBulkleyReported) {
-  const Scene scene = read_scene(testing::case_path("poiseuille2d_carbopol.toml"),
-                                 {"output.snapshot_interval=0", "run.dp=0.005", "run.t_end=2.0"});
+// The steady profile of a Herschel-Bulkley (or, with tau_y = 0, power-law) channel at the end
+// of a run of `file` with `sets`: the L2 error against PHYSICS.md 12.1 relative to the exact
+// centreline speed, the fastest layer's mean speed, and the plug half-width (the largest |z|
+// of a particle layer moving at >= 97 % of that speed).
+struct ChannelProfile {
+  double l2 = 0, uc = 0, ue = 0, plug = 0, G = 0;
+};
+
+ChannelProfile run_channel(const std::string& file, const std::vector<std::string>& sets, double tau_y, double K,
+                           double n) {
+  const Scene scene = read_scene(testing::case_path(file), sets);
   RunOptions opt;
   opt.out_dir = testing::temp_dir("run");
   opt.backend = "cpu";
   opt.quiet = true;
-  const double tau_y = 57.12, K = 15.35, n = 0.42, b = 0.05;
-  double l2 = 0, uc = 0, ue = 0, plug = 0, G = 0;
+  const double b = 0.05;
+  ChannelProfile p;
   const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup& s) {
     if (e.time() < s.t_end - 1e-9) return;
     const HostSnapshot snap = e.snapshot();
-    G = s.rho0 * s.gravity[0];
-    ue = hb_poiseuille(0, tau_y, K, n, G, b);
+    p.G = s.rho0 * s.gravity[0];
+    p.ue = hb_poiseuille(0, tau_y, K, n, p.G, b);
     std::map<long, std::pair<double, int>> layers;  // z / (dp/2) -> (sum u, count)
     double sum2 = 0;
     std::size_t cnt = 0;
     for (std::size_t i = 0; i < snap.size(); ++i) {
       if (snap.code[i] != kFluid) continue;
       const double z = snap.position[i].z, u = snap.velocity_density[i].x;
-      sum2 += std::pow(u - hb_poiseuille(z, tau_y, K, n, G, b), 2);
+      sum2 += std::pow(u - hb_poiseuille(z, tau_y, K, n, p.G, b), 2);
       ++cnt;
       auto& l = layers[std::lround(z / (0.5 * s.dp))];
       l.first += u;
       l.second += 1;
     }
-    l2 = std::sqrt(sum2 / double(cnt)) / ue;
-    for (const auto& [k, l] : layers) uc = std::max(uc, l.first / l.second);
+    p.l2 = std::sqrt(sum2 / double(cnt)) / p.ue;
+    for (const auto& [k, l] : layers) p.uc = std::max(p.uc, l.first / l.second);
     for (const auto& [k, l] : layers)
-      if (l.first / l.second >= 0.97 * uc) plug = std::max(plug, std::abs(k * 0.5 * s.dp));
+      if (l.first / l.second >= 0.97 * p.uc) p.plug = std::max(p.plug, std::abs(k * 0.5 * s.dp));
   }));
-  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_TRUE(r.completed) << r.error;
   EXPECT_EQ(r.particles_out, 0);
+  return p;
+}
+
+// The paper's Carbopol in a body-force driven channel (cases/poiseuille2d_carbopol.toml),
+// here at dp = 5 mm (b/10) for 2 s, so that CI affords it; finer runs are recorded in
+// validation/results (README.md). Reports the L2 error of the profile against the exact
+// Herschel-Bulkley solution and the plug half-width against tau_y / G.
+TEST(Poiseuille, CarbopolHerschelBulkleyReported) {
+  const double tau_y = 57.12;
+  const ChannelProfile p = run_channel("poiseuille2d_carbopol.toml",
+                                       {"output.snapshot_interval=0", "run.dp=0.005", "run.t_end=2.0"}, tau_y, 15.35, 0.42);
   std::printf("Poiseuille (Carbopol HB, DBC, SPH rate, Morris, dp = b/10, t = 2 s): L2 error %.4f of the exact "
               "centreline speed; centreline %.4f m/s vs exact %.4f; plug half-width %.4f m vs tau_y/G = %.4f m\n",
-              l2, uc, ue, plug, tau_y / G);
-  // Measured 0.286 (README.md): far from issue 3's 3 %; the bound catches a regression.
-  EXPECT_LT(l2, 0.35);
-  EXPECT_GT(uc, 0.5 * ue);
+              p.l2, p.uc, p.ue, p.plug, tau_y / p.G);
+  // Measured 0.287 (README.md): far from issue 3's 3 %; the bound catches a regression.
+  EXPECT_LT(p.l2, 0.35);
+  EXPECT_GT(p.uc, 0.5 * p.ue);
 }
 
 // The power-law fluid of cases/poiseuille2d_powerlaw.toml (the Carbopol's K and n without
@@ -152,36 +166,12 @@ TEST(Poiseuille, CarbopolHerschelBulkleyReported) {
 // b/20 (1.2 %, validation/results/poiseuille_shear_instability.md); this bound catches a
 // regression.
 TEST(Poiseuille, PowerLawAtTenthOfHalfWidth) {
-  const Scene scene = read_scene(testing::case_path("poiseuille2d_powerlaw.toml"),
-                                 {"output.snapshot_interval=0", "run.dp=0.005", "run.t_end=1.0"});
-  RunOptions opt;
-  opt.out_dir = testing::temp_dir("run");
-  opt.backend = "cpu";
-  opt.quiet = true;
-  const double K = 15.35, n = 0.42, b = 0.05;
-  double l2 = 0, umax = 0, ue = 0;
-  const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup& s) {
-    if (e.time() < s.t_end - 1e-9) return;
-    const HostSnapshot snap = e.snapshot();
-    const double G = s.rho0 * s.gravity[0];
-    ue = hb_poiseuille(0, 0, K, n, G, b);
-    double sum2 = 0;
-    std::size_t cnt = 0;
-    for (std::size_t i = 0; i < snap.size(); ++i) {
-      if (snap.code[i] != kFluid) continue;
-      const double z = snap.position[i].z, u = snap.velocity_density[i].x;
-      sum2 += std::pow(u - hb_poiseuille(z, 0, K, n, G, b), 2);
-      umax = std::max(umax, u);
-      ++cnt;
-    }
-    l2 = std::sqrt(sum2 / double(cnt)) / ue;
-  }));
-  ASSERT_TRUE(r.completed) << r.error;
-  EXPECT_EQ(r.particles_out, 0);
+  const ChannelProfile p = run_channel("poiseuille2d_powerlaw.toml",
+                                       {"output.snapshot_interval=0", "run.dp=0.005", "run.t_end=1.0"}, 0, 15.35, 0.42);
   std::printf("Poiseuille (power law, DBC, SPH rate, Morris, dp = b/10, t = 1 s): L2 error %.4f of the exact "
-              "centreline speed; fastest particle %.5f m/s vs exact centreline %.5f\n",
-              l2, umax, ue);
-  EXPECT_LT(l2, 0.03);
+              "centreline speed; centreline %.5f m/s vs exact %.5f\n",
+              p.l2, p.uc, p.ue);
+  EXPECT_LT(p.l2, 0.03);
 }
 
 }  // namespace
