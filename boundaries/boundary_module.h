@@ -69,6 +69,8 @@ inline bool uses_ghost_offsets(BoundaryPrepareKind k) { return k != BoundaryPrep
 // Scene options a module may take (physics.mdbc_slip).
 struct BoundaryOptions {
   int slip = 4;  // MdbcSlip: 0 density only, 1 no-slip, 2 free-slip, 3 no-slip-viscous, 4 no-slip-wall
+  // mdbc, ghost: the corrected interpolation's condition-number bound (physics.corrected_condition_max)
+  double condition_max = 20;  // = kCorrectedConditionMax (core/physics/small_solve.h)
 };
 
 class BoundaryModule {

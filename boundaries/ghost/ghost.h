@@ -24,6 +24,7 @@ namespace breach {
 
 class MarroneGhostBoundary final : public BoundaryModule {
  public:
+  explicit MarroneGhostBoundary(BoundaryOptions o = {}) : o_(o) {}
   std::string name() const override { return "ghost"; }
   std::string reference() const override {
     return "Marrone et al. (2011), Comput. Methods Appl. Mech. Engrg. 200:1526; Adami et al. (2012), "
@@ -40,6 +41,10 @@ class MarroneGhostBoundary final : public BoundaryModule {
   // node offset; no-slip velocity (allocated only when a viscous term reads it)
   std::size_t bytes_per_boundary_particle() const override { return 16 + 16; }
   BoundaryPrepareKind prepare_kind() const override { return BoundaryPrepareKind::ghost_particles; }
+  BoundaryOptions options() const override { return o_; }
+
+ private:
+  BoundaryOptions o_;
 };
 
 }  // namespace breach

@@ -13,7 +13,8 @@
 //      [ sum V W            sum V W (x_j - x_g)^T       ] [ f_g      ]   [ sum V f W      ]
 //      [ sum V grad W       sum V grad W (x_j - x_g)^T  ] [ grad f_g ] = [ sum V f grad W ]
 //    (4 x 4 in 3D, 3 x 3 on x-z in 2D), exact for linear fields; the fluid's pressure is its
-//    Tait pressure p_j = p(rho_j). Fallbacks as in mDBC: |det| < 1e-3 gives the Shepard values
+//    Tait pressure p_j = p(rho_j). Fallbacks as in mDBC: |det| < 1e-3, or a condition number
+//    above physics.corrected_condition_max, gives the Shepard values
 //    sum V f W / sum V W, the pressure with each neighbour's value carried to the node by the
 //    same momentum balance as below (Adami et al.'s form):
 //      p_g = sum V W (p_j + rho_j (g - a_wall) . (x_g - x_j)) / sum V W,
@@ -87,6 +88,7 @@ struct GhostPass {
   const Real4* ghost;             // xyz: g_b = x_node - x_b (0 for fluid and unwetted particles)
   Real4* vel_rho;                 // boundary entries written: free-slip velocity, density
   Real4* viscous_velocity;        // boundary entries written: no-slip velocity (may be null)
+  real condition_max = kCorrectedConditionMax;  // the corrected values' condition-number bound (small_solve.h)
 
   BREACH_HD void operator()(int i) const {
     const Real4 p4 = pos[i];
@@ -129,7 +131,8 @@ struct GhostPass {
     }
     real p_g = psum / shepard, rho_g = sys.b[0][1] / shepard;  // Shepard values
     real x[4][2] = {};
-    if (fabsf(sys.solve(x)) >= real(1e-3)) {  // first-order corrected values at x_g
+    const bool conditioned = sys.condition(kernel.h) <= condition_max;
+    if (conditioned && fabsf(sys.solve(x)) >= real(1e-3)) {  // first-order corrected values at x_g
       p_g = x[0][0];
       rho_g = x[0][1];
     }

@@ -49,6 +49,61 @@ BREACH_HD real solve_small_rhs(real a[4][4], real b[4][2], int n, int k, real x[
   return det;
 }
 
+// The infinity-norm condition number ||a|| ||a^-1|| of an n x n matrix (n <= 4), by
+// Gauss-Jordan elimination with partial pivoting on a copy; 3e38 when a is singular.
+BREACH_HD real condition_inf(const real (&a_in)[4][4], int n) {
+  real a[4][4], inv[4][4];
+  real norm_a = 0;
+  for (int r = 0; r < n; ++r) {
+    real row = 0;
+    for (int c = 0; c < n; ++c) {
+      a[r][c] = a_in[r][c];
+      inv[r][c] = r == c ? real(1) : real(0);
+      row += fabsf(a_in[r][c]);
+    }
+    norm_a = rmax(norm_a, row);
+  }
+  for (int c = 0; c < n; ++c) {
+    int p = c;
+    for (int r = c + 1; r < n; ++r)
+      if (fabsf(a[r][c]) > fabsf(a[p][c])) p = r;
+    if (a[p][c] == real(0)) return real(3.0e38);
+    if (p != c)
+      for (int q = 0; q < n; ++q) {
+        real t = a[c][q]; a[c][q] = a[p][q]; a[p][q] = t;
+        t = inv[c][q]; inv[c][q] = inv[p][q]; inv[p][q] = t;
+      }
+    const real d = real(1) / a[c][c];
+    for (int q = 0; q < n; ++q) { a[c][q] *= d; inv[c][q] *= d; }
+    for (int r = 0; r < n; ++r) {
+      if (r == c) continue;
+      const real f = a[r][c];
+      if (f == real(0)) continue;
+      for (int q = 0; q < n; ++q) { a[r][q] -= f * a[c][q]; inv[r][q] -= f * inv[c][q]; }
+    }
+  }
+  real norm_inv = 0;
+  for (int r = 0; r < n; ++r) {
+    real row = 0;
+    for (int c = 0; c < n; ++c) row += fabsf(inv[r][c]);
+    norm_inv = rmax(norm_inv, row);
+  }
+  return norm_a * norm_inv;
+}
+
+// The largest condition number (of the moment matrix made dimensionless with h, see
+// CorrectedSystem::condition) at which the boundary modules trust the first-order corrected
+// values; above it they fall back to the Shepard ones. With a full kernel support the matrix
+// is the identity (condition 1); a node at a thin film or a free-surface corner sees fluid
+// on one side only, its matrix is nearly singular in one direction, and the extrapolation
+// rho_b = rho_g + (x_b - x_g) . grad rho_g then amplifies the noise of that film: on the
+// coarse 2D gate scene (tests/stability) a wall particle under the front's thin tip took
+// 1265 kg/m^3 from a matrix whose determinant passed the 1e-3 test, and its pressure kicked
+// the tip upwards at 9 m/s. DualSPHysics 5.4's mDBC has the same kind of guard (a condition
+// number of 50 with its own scaling, PHYSICS.md 7.2); this bound was set by the measurements
+// in validation/results/mdbc_condition.md.
+inline constexpr real kCorrectedConditionMax = real(20);
+
 // The moment system of the corrected interpolation for K <= 2 fields, summed pair by pair.
 template <int K>
 struct CorrectedSystem {
@@ -79,6 +134,17 @@ struct CorrectedSystem {
       for (int k = 0; k < K; ++k) b[ri][k] += rhs[k] * gr[row];
       ++ri;
     }
+  }
+
+  // The condition number of the matrix made dimensionless with the length h (the gradient
+  // rows times h, the position columns over h; determinant unchanged): 1 for a full support.
+  // Call before solve(), which consumes the sums.
+  BREACH_HD real condition(real h) const {
+    const int n = size();
+    real s[4][4] = {};
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) s[r][c] = a[r][c] * (r > 0 ? h : real(1)) / (c > 0 ? h : real(1));
+    return condition_inf(s, n);
   }
 
   // Solves in place (the sums are consumed): x[0][k] is f_k at the node, x[1..][k] its

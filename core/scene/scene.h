@@ -146,6 +146,10 @@ struct PhysicsSpec {
   // dbc, which has no wall normals). boundaries/contact/wall_contact.h.
   std::string wall_contact;
   double wall_contact_distance = 0.25;    // s_min of the clamp, in dp
+  // mdbc and ghost: the largest condition number of the corrected interpolation at a ghost
+  // node (dimensionless with h; 1 for a full support) at which its first-order values are
+  // used; above it, the Shepard ones (core/physics/small_solve.h).
+  double corrected_condition_max = 20;  // = kCorrectedConditionMax
   InitialDensity initial_density = InitialDensity::hydrostatic;
   // Particle shifting: dr = A h |v| dt grad C (PHYSICS.md 6). A < 0 moves particles down the
   // concentration gradient (DualSPHysics' ShiftCoef, default -2). free_surface: the threshold

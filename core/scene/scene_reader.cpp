@@ -455,7 +455,7 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
                  "integrator", "verlet_steps", "verlet_filter", "cfl", "boundary", "initial_density", "shear_rate",
                  "viscous_form", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
-                 "wall_contact", "wall_contact_distance", "shifting", "shifting_coefficient",
+                 "wall_contact", "wall_contact_distance", "corrected_condition_max", "shifting", "shifting_coefficient",
                  "shifting_free_surface"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
                                            {"cubic", KernelKind::cubic}};
@@ -544,6 +544,15 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
       fail(n, p.key("wall_contact_distance"),
            "expected a distance in dp in (0, 0.5] (fluid rests 0.5 dp off a wall), got " + repr(*n));
     ph.wall_contact_distance = v;
+  }
+  if (const toml::node* n = p.get("corrected_condition_max")) {
+    const double v = number_of(*n, p.key("corrected_condition_max"), Range::any, "");
+    if (!(v >= 1))
+      fail(n, p.key("corrected_condition_max"),
+           "expected a condition number >= 1 (1 is a full kernel support), got " + repr(*n));
+    if (ph.boundary != "mdbc" && ph.boundary != "ghost")
+      fail(n, p.key("corrected_condition_max"), "only used with boundary = 'mdbc' or 'ghost'");
+    ph.corrected_condition_max = v;
   }
   if (const auto sl = opt_choice(p, "mdbc_slip", slips)) {
     if (ph.boundary == "ghost")

@@ -551,12 +551,14 @@ class Engine final : public EngineBase {
       if (prep == BoundaryPrepareKind::ghost_nodes)
         Exec::for_each(n_, MdbcPass<Kernel>{grid(), k, real(s_.mass_fluid), real(s_.rho0), s_.dim,
                                             boundary_->options().slip, bk, pos_.data(), ghost_.data(),
-                                            vel_rho_.data(), viscous_vel_.size() ? viscous_vel_.data() : nullptr});
+                                            vel_rho_.data(), viscous_vel_.size() ? viscous_vel_.data() : nullptr,
+                                            real(boundary_->options().condition_max)});
       else  // ghost_particles; wall accelerations 0: Breach's motions are piecewise-constant velocities
         Exec::for_each(n_, GhostPass<Kernel>{grid(), k, eos_(), real(s_.mass_fluid), s_.dim,
                                              Vec3{real(s_.gravity[0]), real(s_.gravity[1]), real(s_.gravity[2])},
                                              bk, BodyAccelerations{}, pos_.data(), ghost_.data(), vel_rho_.data(),
-                                             viscous_vel_.size() ? viscous_vel_.data() : nullptr});
+                                             viscous_vel_.size() ? viscous_vel_.data() : nullptr,
+                                             real(boundary_->options().condition_max)});
     }
   }
 

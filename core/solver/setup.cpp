@@ -141,6 +141,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
                                 std::begin(kMdbcSlipNames));
   if (s.boundary_options.slip >= int(std::size(kMdbcSlipNames)))
     throw std::invalid_argument("unknown physics.mdbc_slip '" + ph.mdbc_slip + "'");
+  s.boundary_options.condition_max = ph.corrected_condition_max;
   const bool has_normals = uses_ghost_offsets(make_boundary_module(s.boundary, s.boundary_options)->prepare_kind());
   {
     const std::string contact = ph.wall_contact.empty() ? (has_normals ? "clamp" : "none") : ph.wall_contact;

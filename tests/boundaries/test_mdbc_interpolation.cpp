@@ -2,7 +2,8 @@
 //  * a linear density field rho(x, z) is extrapolated exactly to every wall particle (the
 //    first-order corrected system is consistent for linear fields), in 2D (3 x 3) and 3D (4 x 4);
 //  * when the fluid around a ghost node lies on one line the system is singular and the
-//    particle takes the Shepard value at the ghost node (no extrapolation);
+//    particle takes the Shepard value at the ghost node (no extrapolation); so does a node
+//    that sees a thin film from one side only (ill-conditioned, though its determinant passes);
 //  * a ghost node that sees no fluid leaves the particle at rho0 and the wall's velocity;
 //  * the velocity modes: no-slip 2 v_wall - v_g, free-slip (normal component mirrored),
 //    density-only v_wall; on a moving body v_wall is the body's velocity.
@@ -146,6 +147,63 @@ TEST(MdbcInterpolation, FluidOnOneLineFallsBackToShepard) {
     EXPECT_GT(std::fabs(v.w - extrapolated), 0.5);
   });
   EXPECT_GT(n, 0);
+}
+
+// The Shepard density sum V W rho / sum V W of the fluid at x, by brute force in double.
+double shepard_density(const Result& r, int dim, double x, double y, double z) {
+  const double h = (dim == 2 ? std::sqrt(2.0) : std::sqrt(3.0)) * kDp;
+  const WendlandC2 k = WendlandC2::make(real(h), dim);
+  double num = 0, den = 0;
+  for (std::size_t j = 0; j < r.pos.size(); ++j) {
+    if (code_of(r.pos[j]) != kFluid) continue;
+    const double dx = r.pos[j].x - x, dy = r.pos[j].y - y, dz = r.pos[j].z - z;
+    const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (d >= 2 * h) continue;
+    const double vw = double(k.w(real(d))) / r.vel_rho[j].w;
+    num += vw * r.vel_rho[j].w;
+    den += vw;
+  }
+  return num / den;
+}
+
+TEST(MdbcInterpolation, IllConditionedGhostNodeFallsBackToShepard) {
+  // Two fluid rows (a thin film): the third wall layer's ghost node, 2.5 dp above the bed, sees
+  // the film from above only. Its system passes the determinant test (det 2e-3 >= 1e-3) but
+  // has a condition number near 100 (validation/scripts/corrected_condition.py), so the
+  // particle takes the Shepard value at its node; the first two layers' nodes (condition 6)
+  // keep the exact linear extrapolation. An extrapolation through such a node took a wall
+  // particle to 1265 kg/m^3 under the thin front of the coarse gate scene (tests/stability).
+  WallCase s;
+  s.fluid_rows = 2;
+  const Result r = run(s);
+  int shepard = 0, exact = 0;
+  for_each_interior_wall(r, 2, [&](const Real4& p, const Real4& v) {
+    const double extrapolated = rho_linear(p.x, 0, p.z);
+    if (p.z < -2 * kDp) {
+      const double sh = shepard_density(r, 2, p.x, 0, -p.z);
+      EXPECT_NEAR(v.w, sh, 2e-2) << "wall particle at z = " << p.z;
+      EXPECT_GT(std::fabs(v.w - extrapolated), 0.5);
+      ++shepard;
+    } else {
+      EXPECT_NEAR(v.w, extrapolated, 1e-2) << "wall particle at z = " << p.z;
+      ++exact;
+    }
+  });
+  EXPECT_EQ(shepard, 20);
+  EXPECT_EQ(exact, 40);
+}
+
+TEST(CorrectedSystem, ConditionNumber) {
+  // ||a|| ||a^-1|| in the infinity norm: 1 for the identity, the ratio of the extreme entries
+  // for a diagonal matrix, the textbook value for a full 2 x 2 one, "infinite" when singular.
+  real id[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  EXPECT_FLOAT_EQ(condition_inf(id, 4), 1);
+  real dg[4][4] = {{2, 0, 0, 0}, {0, 0.01f, 0, 0}, {0, 0, 1, 0}};
+  EXPECT_FLOAT_EQ(condition_inf(dg, 3), 200);
+  real full[4][4] = {{4, 1}, {2, 3}};  // ||a|| = 5, a^-1 = [3 -1; -2 4] / 10, ||a^-1|| = 0.6
+  EXPECT_NEAR(condition_inf(full, 2), 3.0, 1e-5);
+  real sing[4][4] = {{1, 2}, {2, 4}};
+  EXPECT_GT(condition_inf(sing, 2), 1e30);
 }
 
 TEST(MdbcInterpolation, DryGhostNodeKeepsRestDensityAndWallVelocity) {

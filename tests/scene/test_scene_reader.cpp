@@ -500,6 +500,8 @@ const BadCase kBadCases[] = {
      "expected a negative number A in dr = A h |v| dt grad C"},
     {"shifting_free_surface_too_large.toml", {}, nullptr, 17, "physics.shifting_free_surface",
      "expected a threshold of div r in [0, 2)"},
+    {"corrected_condition_below_one.toml", {}, nullptr, 17, "physics.corrected_condition_max",
+     "expected a condition number >= 1 (1 is a full kernel support), got 0.5"},
 };
 
 TEST(SceneReader, MalformedScenes) {

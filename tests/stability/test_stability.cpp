@@ -36,22 +36,15 @@ std::ostream& operator<<(std::ostream& os, const StabilityCase& c) { return os <
 
 class Stability : public ::testing::TestWithParam<std::tuple<StabilityCase, std::string, std::string>> {};
 
-// Known to fail, skipped with its reason (ctest lists it as skipped): coarse_dp10mm with mDBC
-// walls and Symplectic. The thin front running along the bed goes into tension at 0.238 s
-// (x = 0.48 m: density 850 kg/m^3, p = -57 kPa), and its tip particles are kicked upwards:
-// at 4.5 m/s with plain float32 positions, when none left the domain, and at 8.9 m/s with
-// the compensated positions of session 8, when four fly out through the open top (no wall is
-// crossed). It is a tensile-instability defect of the thin front, not yet cured; the same case
-// holds with DBC and ghost walls and with Verlet.
-bool known_to_fail(const StabilityCase& c, const std::string& integrator, const std::string& boundary) {
-  return c.name == "coarse_dp10mm" && integrator == "symplectic" && boundary == "mdbc";
-}
-
+// coarse_dp10mm with mDBC walls and Symplectic was skipped as known to fail until session 9:
+// at 0.238 s a wall particle under the thin front's tip took 1265 kg/m^3 from an
+// ill-conditioned ghost-node extrapolation (the node sees the film from above only; its
+// determinant passed the 1e-3 test), and its pressure kicked the tip up at 8.9 m/s, four
+// particles out through the open top. The condition-number fallback to Shepard
+// (physics.corrected_condition_max, core/physics/small_solve.h) cured it: maximum speed
+// 1.65 m/s, density >= 994 kg/m^3, none out (validation/results/mdbc_condition.md).
 TEST_P(Stability, StaysBounded) {
   const auto& [c, integrator, boundary] = GetParam();
-  if (known_to_fail(c, integrator, boundary))
-    GTEST_SKIP() << "known to fail: the thin front's tip goes into tension at 0.238 s and 4 particles are kicked "
-                    "out through the open top (see known_to_fail in tests/stability/test_stability.cpp)";
   std::vector<std::string> sets = c.sets;
   sets.push_back("physics.integrator=" + integrator);
   sets.push_back("physics.boundary=" + boundary);
@@ -129,8 +122,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, Stability,
 // The same cases with mDBC and ghost walls (issue 4: "each boundary module as they land"),
 // with their defaults: the no-penetration clamp (physics.wall_contact = "clamp",
 // boundaries/contact/wall_contact.h) and, with Verlet, the Robert-Asselin filter
-// (physics.verlet_filter = 0.1). All hold, with both integrators, except the one that
-// known_to_fail names.
+// (physics.verlet_filter = 0.1). All hold, with both integrators.
 // Without the filter (DualSPHysics' Verlet, session 5) five Verlet cases were stopped by the
 // density watchdog with fluid stretched below 0.8 rho0: gate_in_contact mDBC at 0.040 s and
 // ghost at 0.033 s (next to the gate's lower edge as it lifts off the bed), coarse_dp10mm
