@@ -66,7 +66,54 @@ struct InteractionParams {
   // Symplectic predictor's), and when shifting is off.
   int shift_mode = kShiftNone;
   Real4* shift = nullptr;
+  // Non-Newtonian, Morris form (physics.viscous_moments = "normalised"): the viscous sum is
+  // divided by its kernel moment over the particle's neighbours (see kernel_moment_factor).
+  int viscous_moments = 0;
+  real inv_dim = real(1) / real(3);  // 1 / dim, for the moments
+  // Non-Newtonian with a mirrored wall velocity (DBC; physics.wall_mirror = "distance"): the
+  // wall particles' ghost offsets g_b = 2 d_b n_b (boundaries/normals), for Morris et al.'s
+  // distance-weighted mirror (wall_mirror_factor), and the floor of the fluid particle's
+  // distance to the wall surface; null: the midpoint mirror 2 v_wall - v_i.
+  const Real4* wall_offset = nullptr;
+  real wall_d_min = 0;
 };
+
+// The mirror of a wall velocity for the viscous terms, v_i - v_b = beta (v_i - v_wall).
+// Midpoint mirror (offset null or zero): v_b = 2 v_wall - v_i, beta = 2, which puts the
+// no-slip point halfway between the fluid particle and the wall particle: on the wall surface
+// for the first wall layer, but inside the wall for the deeper ones, so that the velocity
+// gradient at the wall is under-read.
+// Distance mirror (Morris, Fox & Zhu 1997, J. Comput. Phys. 136:214): the wall velocity
+// extrapolated linearly through the surface, v_b = v_wall - (d_b / d_i)(v_i - v_wall), so
+// beta = 1 + d_b / d_i, with d_b = |g_b| / 2 the wall particle's depth behind the surface and
+// d_i = (x_i - x_s) . n the fluid particle's height above it (x_s = x_b + g_b / 2, n = g_b / |g_b|),
+// floored at d_min so that a particle pressed onto the wall does not get an unbounded beta.
+BREACH_HD real wall_mirror_factor(const Real4* wall_offset, int j, Vec3 xi, Vec3 xj, real d_min) {
+  if (!wall_offset) return real(2);
+  const Real4 g = wall_offset[j];
+  const real gl2 = g.x * g.x + g.y * g.y + g.z * g.z;
+  if (gl2 == real(0)) return real(2);
+  const real gl = sqrtf(gl2);
+  const Vec3 n{g.x / gl, g.y / gl, g.z / gl};
+  const Vec3 xs{xj.x + real(0.5) * g.x, xj.y + real(0.5) * g.y, xj.z + real(0.5) * g.z};
+  const real d_i = rmax(dot(xi - xs, n), d_min);
+  return real(1) + real(0.5) * gl / d_i;
+}
+
+// physics.viscous_moments = "normalised": an SPH operator summed over the particle's actual
+// neighbours is divided by its kernel moment there, which is 1 in the continuum but not on the
+// particles: for the velocity gradient M = -(1/dim) sum_j V_j f_ij r_ij^2 (0.990 on a square
+// lattice with h = sqrt(2) dp), for the Morris viscous term M = -(1/dim) sum_j V_j f_ij r_ij^2
+// r_ij^2 / (r_ij^2 + eta^2) (0.978 there; f = dW/dr / r). Both are the operators' values on
+// the fields they must reproduce exactly (a linear velocity, a quadratic one), and a Herschel-
+// Bulkley fluid magnifies their deficit: its stress-rate curve is flat, so a viscous term 2 %
+// weak makes the sheared layer run 10-15 % fast (validation/results/poiseuille_moments.md).
+// The moment is clamped to [kMomentMin, kMomentMax]: only a nearly full kernel support is
+// corrected; at a free surface (M about 0.5) the factor stays at 1 / kMomentMin.
+inline constexpr real kMomentMin = real(0.9), kMomentMax = real(1.1);
+BREACH_HD real kernel_moment_factor(real moment) {
+  return real(1) / rmin(rmax(moment, kMomentMin), kMomentMax);
+}
 
 // A symmetric tensor per particle, six components xx, xy, xz, yy, yz, zz: the SPS stress
 // tau/rho^2, or the non-Newtonian viscous stress 2 mu D / rho^2 of the constitutive form.
@@ -136,6 +183,8 @@ struct ForcePass {
     Vec3 grad_c{0, 0, 0};  // shifting only
     real div_r = 0;
     bool shift_off = false;
+    Vec3 acc_visc{0, 0, 0}, acc_visc_body{0, 0, 0};  // viscous_moments only: the viscous sum and its moment
+    real visc_moment = 0;
 
     auto pair = [&](int j, Vec3 r, real r2) {
       const Real4 pj4 = pos[j];
@@ -193,8 +242,9 @@ struct ForcePass {
         // module's no-slip velocity field.
         const Vec3 vv = fluid_j                ? vij
                         : p.viscous_velocity   ? vi - xyz(p.viscous_velocity[j])
-                        : p.rule.wall_velocity_mirror ? real(2) * vij
+                        : p.rule.wall_velocity_mirror ? wall_mirror_factor(p.wall_offset, j, xi, xyz(pj4), p.wall_d_min) * vij
                                                : vij;
+        const Vec3 acc_before_visc = acc;
         const real inv_rr = real(1) / (rho_i * rho_j);
         if (!p.fda) {
           // A wall neighbour: its own stress and viscosity when its module extrapolates the
@@ -220,6 +270,12 @@ struct ForcePass {
           } else {
             acc += (m_j * real(2) * mu_ij * inv_rr * (fr * r2) * inv_r2e) * vv;
           }
+        }
+        if (p.viscous_moments) {  // Morris form: its sum and its moment (kernel_moment_factor)
+          const Vec3 a_pair = acc - acc_before_visc;
+          acc_visc += a_pair;
+          if (cj == p.force_code) acc_visc_body += a_pair;
+          visc_moment -= (m_j / rho_j) * fr * r2 * r2 * inv_r2e;
         }
       } else {
         const Vec3 vv = (!fluid_j && p.viscous_velocity) ? vi - xyz(p.viscous_velocity[j]) : vij;
@@ -263,6 +319,13 @@ struct ForcePass {
                           p.rule.ddt_off_near_boundary;
       if (fluid_i && !cancel) drho += p.ddt_coef * ddt;
     }
+    if constexpr (Visc == ViscosityKind::non_newtonian) {
+      if (p.viscous_moments && fluid_i) {  // the viscous sum divided by its moment
+        const real extra = kernel_moment_factor(visc_moment * p.inv_dim) - real(1);
+        acc += extra * acc_visc;
+        acc_body += extra * acc_visc_body;
+      }
+    }
     ace_drho[i] = Real4{acc.x, acc.y, acc.z, drho};
     visc_dt[i] = visc_max;
     if (p.shift && fluid_i) p.shift[i] = shift_off ? shift_blocked() : Real4{grad_c.x, grad_c.y, grad_c.z, div_r};
@@ -283,28 +346,36 @@ struct PressurePass {
 
 // The SPH velocity gradient (grad v)_ab = sum_j V_j (v_j - v_i)_a d_b W_ij at sorted fluid
 // particle i (position xi, velocity vi), over fluid and boundary neighbours; a boundary neighbour's
-// velocity difference is doubled when `mirror` (its velocity taken as 2 v_wall - v_i); with
+// velocity difference is multiplied by wall_mirror_factor when `mirror` (its velocity taken as
+// 2 v_wall - v_i, or with `wall_offset` Morris et al.'s distance-weighted mirror); with
 // `wall_velocity` (the module's viscous velocity field, or null) a boundary neighbour's
-// velocity is read from there. Row-major: g[3 a + b] = d v_a / d x_b.
+// velocity is read from there. Row-major: g[3 a + b] = d v_a / d x_b. With `moment` non-null
+// it also returns -sum_j V_j f_ij r_ij^2 (dim times the gradient's kernel moment).
 template <class Kernel>
 BREACH_HD void velocity_gradient(const GridView& grid, const NeighbourListView& nl, int i, const Kernel& kernel,
                                  real mass_fluid, real mass_bound, const Real4* pos, const Real4* vel_rho, Vec3 xi,
-                                 Vec3 vi, bool mirror, const Real4* wall_velocity, real g[9]) {
+                                 Vec3 vi, bool mirror, const Real4* wall_velocity, real g[9],
+                                 const Real4* wall_offset = nullptr, real wall_d_min = 0, real* moment = nullptr) {
   real gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
+  real m_sum = 0;
   auto term = [&](int j, Vec3 r, real r2) {
+    const Real4 pj4 = pos[j];
     const Real4 vj4 = vel_rho[j];
-    const bool fluid_j = is_fluid(code_of(pos[j]));
+    const bool fluid_j = is_fluid(code_of(pj4));
     const real m_j = fluid_j ? mass_fluid : mass_bound;
-    const Vec3 gw = kernel.f(sqrtf(r2)) * r;
+    const real fr = kernel.f(sqrtf(r2));
+    const Vec3 gw = fr * r;
     Vec3 vji = xyz((!fluid_j && wall_velocity) ? wall_velocity[j] : vj4) - vi;
-    if (!fluid_j && mirror) vji = real(2) * vji;
+    if (!fluid_j && mirror) vji = wall_mirror_factor(wall_offset, j, xi, xyz(pj4), wall_d_min) * vji;
     const real vol = m_j / vj4.w;
+    m_sum -= vol * fr * r2;
     gxx += vol * vji.x * gw.x; gxy += vol * vji.x * gw.y; gxz += vol * vji.x * gw.z;
     gyx += vol * vji.y * gw.x; gyy += vol * vji.y * gw.y; gyz += vol * vji.y * gw.z;
     gzx += vol * vji.z * gw.x; gzy += vol * vji.z * gw.y; gzz += vol * vji.z * gw.z;
   };
   for_each_neighbour_of(grid, nl, i, NeighbourPart::fluid, pos, xi, term);
   for_each_neighbour_of(grid, nl, i, NeighbourPart::boundary, pos, xi, term);
+  if (moment) *moment = m_sum;
   g[0] = gxx; g[1] = gxy; g[2] = gxz;
   g[3] = gyx; g[4] = gyy; g[5] = gyz;
   g[6] = gzx; g[7] = gzy; g[8] = gzz;
@@ -329,6 +400,10 @@ struct StrainRatePass {
   real* rate;        // out: shear rate, 1/s
   SymTensor* stress; // out (constitutive only): 2 mu_i D_i / rho_i^2
   const Real4* wall_velocity = nullptr;  // the viscous velocity field of the boundary module, or null
+  const Real4* wall_offset = nullptr;    // the distance mirror's wall offsets (InteractionParams), or null
+  real wall_d_min = 0;
+  int moments = 0;                       // physics.viscous_moments = "normalised"
+  real inv_dim = real(1) / real(3);
 
   BREACH_HD void operator()(int i) const {
     const Real4 pi4 = pos[i];
@@ -345,8 +420,13 @@ struct StrainRatePass {
     // A wall particle's own rate is taken at its viscous (no-slip) velocity when its module
     // keeps one (Marrone ghosts).
     const Vec3 vi = (!is_fluid(ci) && wall_velocity) ? xyz(wall_velocity[i]) : xyz(vi4);
-    real gv[9];
-    velocity_gradient(grid, nl, i, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi, mirror != 0, wall_velocity, gv);
+    real gv[9], moment = 0;
+    velocity_gradient(grid, nl, i, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi, mirror != 0, wall_velocity, gv,
+                      wall_offset, wall_d_min, moments ? &moment : nullptr);
+    if (moments) {
+      const real c = kernel_moment_factor(moment * inv_dim);
+      for (real& x : gv) x *= c;
+    }
     const real gxx = gv[0], gxy = gv[1], gxz = gv[2], gyx = gv[3], gyy = gv[4], gyz = gv[5], gzx = gv[6],
                gzy = gv[7], gzz = gv[8];
     const real tr3 = (gxx + gyy + gzz) / real(3);

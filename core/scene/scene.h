@@ -137,6 +137,12 @@ struct PhysicsSpec {
   std::optional<double> verlet_filter;
   ShearRateKind shear_rate = ShearRateKind::sph;  // non-Newtonian only
   ViscousForm viscous_form = ViscousForm::morris;  // non-Newtonian only
+  // Non-Newtonian only: "raw", or "normalised" (the SPH velocity gradient and the Morris
+  // viscous term divided by their kernel moments; core/physics/interaction.h).
+  std::string viscous_moments = "raw";
+  // Non-Newtonian with DBC walls only: the wall velocity the viscous terms see, "midpoint"
+  // (2 v_wall - v_i) or "distance" (Morris et al. 1997: extrapolated through the wall surface).
+  std::string wall_mirror = "midpoint";
   double viscous_dt_relaxation = 1.0;     // lambda in dt_nu = h^2 / (lambda nu_max), before the CFL (DualSPHysics: 0.2; cases/README.md)
   double cfl = 0.2;
   std::string boundary = "dbc";

@@ -454,7 +454,7 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                  "still_water_height", "gamma", "background_pressure", "viscosity", "artificial_alpha",
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
                  "integrator", "verlet_steps", "verlet_filter", "cfl", "boundary", "initial_density", "shear_rate",
-                 "viscous_form", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
+                 "viscous_form", "viscous_moments", "wall_mirror", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
                  "wall_contact", "wall_contact_distance", "corrected_condition_max", "shifting", "shifting_coefficient",
                  "shifting_free_surface"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
@@ -591,6 +591,21 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
   static const Choices<ViscousForm> forms{{"morris", ViscousForm::morris},
                                           {"constitutive", ViscousForm::constitutive}};
   ph.viscous_form = opt_choice(p, "viscous_form", forms).value_or(ph.viscous_form);
+  static const Choices<std::string> moments{{"raw", "raw"}, {"normalised", "normalised"}};
+  if (const auto vm = opt_choice(p, "viscous_moments", moments)) {
+    if (*vm == "normalised" && ph.viscous_form == ViscousForm::constitutive)
+      fail(p.get("viscous_moments"), p.key("viscous_moments"),
+           "'normalised' applies to the Morris form; the constitutive form has no Laplacian moment");
+    ph.viscous_moments = *vm;
+  }
+  static const Choices<std::string> mirrors{{"midpoint", "midpoint"}, {"distance", "distance"}};
+  if (const auto wm = opt_choice(p, "wall_mirror", mirrors)) {
+    if (*wm == "distance" && ph.boundary != "dbc")
+      fail(p.get("wall_mirror"), p.key("wall_mirror"),
+           "'distance' mirrors DBC wall velocities; mDBC and ghost walls take their velocity from the fluid at "
+           "their ghost nodes");
+    ph.wall_mirror = *wm;
+  }
   ph.viscous_dt_relaxation =
       opt_number(p, "viscous_dt_relaxation", Range::positive, "").value_or(ph.viscous_dt_relaxation);
 

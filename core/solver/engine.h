@@ -181,7 +181,9 @@ class Engine final : public EngineBase {
       Exec::fill_bytes(pos_carry_.data(), 0, pos_carry_.bytes());
     }
     boundary_ = make_boundary_module(s_.boundary, s_.boundary_options);
-    if (uses_ghost_offsets(boundary_->prepare_kind())) {
+    // The ghost offsets: the mDBC and ghost modules' nodes, and the wall depths of the distance
+    // mirror (physics.wall_mirror = "distance", DBC walls with a non-Newtonian fluid).
+    if (uses_ghost_offsets(boundary_->prepare_kind()) || s_.wall_mirror_distance) {
       std::vector<Real4> g(n_, Real4{0, 0, 0, 0});
       for (std::size_t i = 0; i < n_ && i < s_.ghost_offset.size(); ++i)
         g[i] = Real4{s_.ghost_offset[i][0], s_.ghost_offset[i][1], s_.ghost_offset[i][2], 0};
@@ -531,6 +533,10 @@ class Engine final : public EngineBase {
     p.viscous_velocity = viscous_vel_.size() ? viscous_vel_.data() : nullptr;
     p.shift_mode = int(s_.shifting);
     p.shift = shift_pass_ ? shift_out() : nullptr;
+    p.viscous_moments = s_.viscous_moments ? 1 : 0;
+    p.inv_dim = real(1.0 / s_.dim);
+    p.wall_offset = s_.wall_mirror_distance ? ghost_.data() : nullptr;
+    p.wall_d_min = real(0.5 * s_.dp);
     return p;
   }
 
@@ -734,6 +740,10 @@ struct StrainRateLauncher {
                              e.boundary_->pair_rule().wall_velocity_mirror, cons, e.pos_.data(),
                              e.vel_rho_.data(), e.nu_.data(), e.rate_.data(), e.sps_.data(),
                              e.viscous_vel_.size() ? e.viscous_vel_.data() : nullptr};
+    p.wall_offset = e.s_.wall_mirror_distance ? e.ghost_.data() : nullptr;
+    p.wall_d_min = real(0.5 * e.s_.dp);
+    p.moments = e.s_.viscous_moments ? 1 : 0;
+    p.inv_dim = real(1.0 / e.s_.dim);
     Exec::for_each_dynamic(e.n_, p);
   }
 };

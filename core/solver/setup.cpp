@@ -21,6 +21,8 @@ std::vector<std::string> SolverSetup::active_effects() const {
     e.push_back(std::string("rheology:") + rheology::law_info(law.id).name + (law.clamped ? "+eta_max" : ""));
     e.push_back(std::string("shear_rate:") + to_string(shear_rate));
     e.push_back(std::string("viscous_form:") + to_string(viscous_form));
+    if (viscous_moments) e.push_back("viscous_moments:normalised");
+    if (wall_mirror_distance) e.push_back("wall_mirror:distance");
   } else {
     e.push_back(std::string("viscosity:") + to_string(viscosity));
   }
@@ -106,9 +108,15 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
     s.law = rheology::make_any_law(rheology::RheologySpec{mat.rheology, mat.rheology_params, mat.eta_max});
     s.shear_rate = ph.shear_rate;
     s.viscous_form = ph.viscous_form;
+    s.viscous_moments = ph.viscous_moments == "normalised";
+    s.wall_mirror_distance = ph.wall_mirror == "distance";
     s.eta_rest = s.law.apparent_viscosity(0);
     s.nu = 0;  // the laminar term is off; the law gives the viscosity
   }
+  if (!mat.non_newtonian() && (ph.viscous_moments != "raw" || ph.wall_mirror != "midpoint"))
+    throw SceneError(scene.file, 0, ph.viscous_moments != "raw" ? "physics.viscous_moments" : "physics.wall_mirror",
+                     std::string("only used with a non-Newtonian material (a rheology law); material '") + mat.name +
+                         "' is Newtonian");
   s.alpha = ph.artificial_alpha;
   s.alpha_bound = ph.artificial_alpha * ph.viscosity_bound_factor;
   s.ddt_delta = ph.density_diffusion_delta;
@@ -157,7 +165,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
                     : ph.verlet_filter                     ? *ph.verlet_filter
                     : has_normals                          ? 0.1
                                                            : 0.0;
-  if (has_normals) {
+  if (has_normals || s.wall_mirror_distance) {  // the ghost offsets, also the distance mirror's wall depths
     const WallNormals wn = compute_wall_normals(scene, particles);
     s.ghost_offset.resize(particles.size());
     for (std::size_t i = 0; i < particles.size(); ++i)

@@ -44,6 +44,8 @@ struct SolverSetup {
   rheology::AnyLaw law;
   ShearRateKind shear_rate = ShearRateKind::sph;
   ViscousForm viscous_form = ViscousForm::morris;
+  bool viscous_moments = false;       // physics.viscous_moments = "normalised"
+  bool wall_mirror_distance = false;  // physics.wall_mirror = "distance" (DBC): needs the wall offsets
   double eta_rest = 0;       // apparent viscosity at rate 0 (the floor), Pa s: the stiffest case
   double dt_viscous_rest = 0;  // CFL h^2 / (lambda eta_rest / rho0), s: the step it would force
   Vec3d gravity{0, 0, -9.81};

@@ -29,7 +29,7 @@ struct Field {
 
 // Particles on a 2D lattice of spacing dp over [0, 1] x [0, 1] (x-z), velocity v(x), density
 // rho; runs StrainRatePass with a Newtonian law of viscosity mu.
-Field run_pass(const std::function<Vec3(Vec3)>& v, double mu, int constitutive) {
+Field run_pass(const std::function<Vec3(Vec3)>& v, double mu, int constitutive, int moments = 0) {
   const double dp = 0.02, h = std::sqrt(2.0) * dp, rho = 1000;
   DomainSpec d;
   d.dim = 2;
@@ -59,6 +59,8 @@ Field run_pass(const std::function<Vec3(Vec3)>& v, double mu, int constitutive) 
   const real mass = real(rho * dp * dp);
   StrainRatePass<WendlandC2> p{cells.view(), NeighbourListView{}, WendlandC2::make(h, 2), mass, mass, law, 1, constitutive,
                                bpos.data(), bvr.data(), nu.data(), rate.data(), stress.data()};
+  p.moments = moments;
+  p.inv_dim = real(0.5);
   CpuExec::for_each(n, p);
   return Field{nu.download(), rate.download(), stress.download(), bpos.download()};
 }
@@ -82,6 +84,108 @@ TEST(StrainRate, SimpleShearGivesGammaDot) {
     ++checked;
   }
   EXPECT_GT(checked, 1000);
+}
+
+TEST(StrainRate, NormalisedMomentsMakeTheLatticeGradientExact) {
+  // physics.viscous_moments = "normalised": the gradient divided by its kernel moment
+  // -(1/dim) sum_j V_j f_ij r_ij^2 (0.992 here) reproduces a linear field to float precision,
+  // where the raw one is 0.78 % low.
+  const double gamma = 3.0;
+  const Field raw = run_pass([&](Vec3 x) { return Vec3{real(gamma) * x.z, 0, 0}; }, 1.0, 0, 0);
+  const Field nrm = run_pass([&](Vec3 x) { return Vec3{real(gamma) * x.z, 0, 0}; }, 1.0, 0, 1);
+  int checked = 0;
+  for (std::size_t i = 0; i < nrm.pos.size(); ++i) {
+    if (!interior(nrm.pos[i])) continue;
+    EXPECT_NEAR(nrm.rate[i], gamma, 2e-4 * gamma);
+    EXPECT_LT(raw.rate[i], 0.995 * gamma);
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+// The Morris viscous term of the non-Newtonian force pass (Newtonian law, so that mu is
+// uniform) on u = (c z^2, 0, 0), whose exact acceleration is (mu / rho) 2 c along x: raw, the
+// lattice's Laplacian moment (0.978 with h = sqrt(2) dp and eta^2 = 0.01 h^2) shows; normalised
+// (physics.viscous_moments), it is exact to float precision.
+double morris_acceleration(int moments) {
+  const double dp = 0.02, h = std::sqrt(2.0) * dp, rho = 1000, mu = 2.0, c = 5.0;
+  DomainSpec d;
+  d.dim = 2;
+  d.min = {0, 0, 0};
+  d.max = {1, 0, 1};
+  std::vector<Real4> pos, vr;
+  for (int i = 0; i < 50; ++i)
+    for (int k = 0; k < 50; ++k) {
+      const real x = real((i + 0.5) * dp), z = real((k + 0.5) * dp - 0.5);
+      pos.push_back(Real4{x, 0, z + real(0.5), code_as_real(kFluid)});
+      vr.push_back(Real4{real(c) * z * z, 0, 0, real(rho)});
+    }
+  const std::size_t n = pos.size();
+  Buffer<CpuExec, Real4> bpos, bvr, tmp;
+  bpos.upload(pos);
+  bvr.upload(vr);
+  CellList<CpuExec> cells(d, 2 * h, n);
+  cells.sort(bpos.data(), n);
+  cells.permute(bpos, tmp);
+  cells.permute(bvr, tmp);
+  const real mass = real(rho * dp * dp);
+  InteractionParams ip;
+  ip.grid = cells.view();
+  ip.eos = TaitEos::make(rho, 10.0, 7.0);
+  ip.mass_fluid = ip.mass_bound = mass;
+  ip.h = real(h);
+  ip.eta2 = real(0.01 * h * h);
+  ip.law.id = rheology::LawId::newtonian;
+  ip.law.newtonian.mu = real(mu);
+  ip.fda = 0;
+  ip.constitutive = 0;
+  ip.force_code = code_t(-2);
+  ip.viscous_moments = moments;
+  ip.inv_dim = real(0.5);
+  Buffer<CpuExec, real> press(n), nu(n), visc_dt(n), nu_pair(n);
+  std::vector<real> zeros(n, 0), nus(n, real(mu / rho));
+  press.upload(zeros);
+  nu.upload(nus);
+  Buffer<CpuExec, Real4> ace(n), body(n);
+  Buffer<CpuExec, SymTensor> sps(n);
+  ForcePass<WendlandC2, ViscosityKind::non_newtonian, DensityDiffusionKind::none> f{
+      ip, WendlandC2::make(real(h), 2), bpos.data(), bvr.data(), press.data(), sps.data(), nu.data(),
+      ace.data(), visc_dt.data(), nu_pair.data(), body.data()};
+  CpuExec::for_each(n, f);
+  const auto a = ace.download();
+  const auto p = bpos.download();
+  double sum = 0;
+  int k = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (interior(p[i])) {
+      sum += a[i].x;
+      ++k;
+    }
+  return sum / k / (mu / rho * 2 * c);
+}
+
+TEST(StrainRate, NormalisedMomentsMakeTheMorrisTermExact) {
+  const double raw = morris_acceleration(0), nrm = morris_acceleration(1);
+  EXPECT_NEAR(raw, 0.978, 3e-3);  // the lattice's Laplacian moment
+  EXPECT_NEAR(nrm, 1.0, 1e-3);
+}
+
+TEST(StrainRate, WallMirrorFactor) {
+  // A flat wall z = 0, normal +z; the wall particle at depth d_b has g_b = (0, 0, 2 d_b).
+  const real dp = real(0.01);
+  const Real4 offsets[3] = {{0, 0, dp, 0}, {0, 0, 3 * dp, 0}, {0, 0, 0, 0}};
+  const Vec3 xi{0, 0, real(0.5) * dp};
+  // midpoint mirror without offsets
+  EXPECT_EQ(wall_mirror_factor(nullptr, 0, xi, Vec3{0, 0, -dp / 2}, dp / 2), real(2));
+  // first layer (d_b = dp/2), fluid at dp/2: 1 + 1 = 2; second layer (1.5 dp): 4
+  EXPECT_NEAR(wall_mirror_factor(offsets, 0, xi, Vec3{0, 0, -dp / 2}, dp / 2), 2.0, 1e-5);
+  EXPECT_NEAR(wall_mirror_factor(offsets, 1, xi, Vec3{real(0.003), 0, real(-1.5) * dp}, dp / 2), 4.0, 1e-5);
+  // fluid particle 2.5 dp up: 1 + 1.5 / 2.5
+  EXPECT_NEAR(wall_mirror_factor(offsets, 1, Vec3{0, 0, real(2.5) * dp}, Vec3{0, 0, real(-1.5) * dp}, dp / 2), 1.6, 1e-5);
+  // a fluid particle pressed onto the wall: d_i floored at d_min = dp/2
+  EXPECT_NEAR(wall_mirror_factor(offsets, 1, Vec3{0, 0, real(0.1) * dp}, Vec3{0, 0, real(-1.5) * dp}, dp / 2), 4.0, 1e-5);
+  // a particle without a wetted surface keeps the midpoint mirror
+  EXPECT_EQ(wall_mirror_factor(offsets, 2, xi, Vec3{0, 0, -dp / 2}, dp / 2), real(2));
 }
 
 TEST(StrainRate, PureExtensionGivesTwiceTheStretchRate) {

@@ -8,7 +8,8 @@ Each RUN_DIR is a `breach run` output of cases/poiseuille2d_{carbopol,powerlaw,n
 snapshot of each run it prints the L2 error of u(z) over the fluid particles against the
 exact Herschel-Bulkley / power-law / Newtonian profile (relative to the exact centreline
 speed), the centreline speed and, with a yield stress, the plug half-width (largest |z| of
-a particle layer at >= 97 % of the layer-mean centreline speed) against tau_y / G. It also
+a particle layer at >= 97 % of the layer-mean centreline speed, and the yield surface fitted
+to every layer with the exact profile's shape: fitted_yield_surface) against tau_y / G. It also
 prints the L2 error of the previous snapshot, so a reader sees whether the run was steady,
 the fluid's density range and the closest two fluid particles (in dp: particles pairing up
 show there); the history adds the scatter of u within the sheared zone's particle layers. --history also writes DIR/poiseuille_history.csv, every snapshot of every run.
@@ -60,6 +61,30 @@ def min_spacing(x, scene):
     return float(np.sqrt(best))
 
 
+def fitted_yield_surface(means, dp, law, G):
+    """The plug half-width y0 that fits the layer means best with the exact profile's shape.
+
+    In the sheared zone u = u_p - c (|z| - y0)^((n+1)/n), c = n/(n+1) (G/K)^(1/n)
+    (PHYSICS.md 12.1). With c and the exponent from the law, u_p and y0 are fitted to every
+    layer's mean speed by least squares (u_p in closed form for each y0 of a 1e-5 m grid). This
+    reads the yield surface from the whole profile's kinematics rather than from one threshold
+    (the 97 %-of-centreline half-width above, which the exact profile itself puts 0.9 mm beyond
+    tau_y / G)."""
+    n, K = law.get("n", 1.0), law["K"]
+    c = n / (n + 1) * (G / K) ** (1 / n)
+    pw = (n + 1) / n
+    zs = np.array([abs(k) * 0.5 * dp for k in means])
+    us = np.array(list(means.values()))
+    best, y_best = np.inf, 0.0
+    for y in np.arange(0.0, zs.max(), 1e-5):
+        t = c * np.maximum(zs - y, 0) ** pw
+        up = np.mean(us + t)
+        r = float(np.sum((us + t - up) ** 2))
+        if r < best:
+            best, y_best = r, y
+    return y_best
+
+
 def analyse(run, every=False):
     scene = tomllib.load(open(os.path.join(run, "scene.toml"), "rb"))
     law = scene["material"][0]
@@ -82,12 +107,13 @@ def analyse(run, every=False):
         means = {k: np.mean(v) for k, v in layers.items()}
         uc = max(means.values())
         plug = max(abs(k) * 0.5 * dp for k, m in means.items() if m >= 0.97 * uc)
+        plug_fit = fitted_yield_surface(means, dp, law, G) if y0 > 0 else 0.0
         rho = s["density"][f].astype(float)
         # Scatter of u within the particle layers of the sheared zone (|z| > tau_y / G): 0 in
         # an ordered steady flow, the first sign of the layers breaking up.
         sheared = [np.std(v) for k, v in layers.items() if abs(k) * 0.5 * dp > y0 and len(v) > 1]
         u_scatter = float(np.mean(sheared)) if sheared else 0.0
-        rows.append(dict(time=float(s["time"]), l2=l2, uc=uc, uc_exact=uc_exact, plug=plug, y0=y0, z=z, u=u,
+        rows.append(dict(time=float(s["time"]), l2=l2, uc=uc, uc_exact=uc_exact, plug=plug, plug_fit=plug_fit, y0=y0, z=z, u=u,
                          rho_min=float(rho.min()), rho_max=float(rho.max()), u_scatter=u_scatter,
                          spacing=min_spacing(s["position"][f].astype(float), scene) / dp))
     return scene, law, G, b, dp, rows
@@ -137,7 +163,7 @@ def main():
     fig, axes = plt.subplots(1, len(a.runs), figsize=(4 * len(a.runs), 4), squeeze=False)
     lines = ["run,law,shear_rate,viscous_form,dp_m,time_s,l2_of_centreline,l2_previous_snapshot,"
              "centreline_m_per_s,exact_centreline_m_per_s,plug_half_width_m,tau_y_over_G_m,"
-             "fluid_density_min,fluid_density_max,closest_particles_dp"]
+             "fluid_density_min,fluid_density_max,closest_particles_dp,fitted_yield_surface_m"]
     for ax, spec in zip(axes[0], a.runs):
         run, _, label = spec.partition(":")
         scene, law, G, b, dp, rows = analyse(run)
@@ -147,13 +173,14 @@ def main():
         label = label or os.path.basename(run.rstrip("/"))
         print(f"{label}: {law.get('rheology', 'newtonian')} {sr}/{vf} dp={dp} t={last['time']:.2f} s: L2 {last['l2']:.4f} "
               f"(previous snapshot {prev['l2']:.4f} at t={prev['time']:.2f} s), centreline {last['uc']:.5f} vs "
-              f"{last['uc_exact']:.5f} m/s" + (f", plug half-width {last['plug']:.4f} m vs tau_y/G {last['y0']:.4f} m"
+              f"{last['uc_exact']:.5f} m/s" + (f", plug half-width {last['plug']:.4f} m (fitted yield surface "
+                                                 f"{last['plug_fit']:.4f} m) vs tau_y/G {last['y0']:.4f} m"
                                                  if last["y0"] > 0 else "")
               + f"; fluid density {last['rho_min']:.1f}..{last['rho_max']:.1f} kg/m^3, closest particles "
                 f"{last['spacing']:.2f} dp")
         lines.append(f"{label},{law.get('rheology', 'newtonian')},{sr},{vf},{dp},{last['time']:.4f},{last['l2']:.5f},{prev['l2']:.5f},"
                      f"{last['uc']:.6f},{last['uc_exact']:.6f},{last['plug']:.5f},{last['y0']:.5f},"
-                     f"{last['rho_min']:.2f},{last['rho_max']:.2f},{last['spacing']:.3f}")
+                     f"{last['rho_min']:.2f},{last['rho_max']:.2f},{last['spacing']:.3f},{last['plug_fit']:.5f}")
         zz = np.linspace(-b, b, 401)
         ax.plot(last["u"], last["z"], ".", ms=2, label=f"Breach t={last['time']:.1f} s")
         ax.plot(exact_profile(zz, law, G, b)[0], zz, "k-", lw=1, label="exact (PHYSICS.md 12.1)")
