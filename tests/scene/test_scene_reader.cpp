@@ -502,6 +502,10 @@ const BadCase kBadCases[] = {
      "expected a threshold of div r in [0, 2)"},
     {"corrected_condition_below_one.toml", {}, nullptr, 17, "physics.corrected_condition_max",
      "expected a condition number >= 1 (1 is a full kernel support), got 0.5"},
+    {"wall_mirror_with_mdbc.toml", {}, nullptr, 17, "physics.wall_mirror",
+     "'distance' mirrors DBC wall velocities"},
+    {"viscous_moments_constitutive.toml", {}, nullptr, 17, "physics.viscous_moments",
+     "'normalised' applies to the Morris form"},
 };
 
 TEST(SceneReader, MalformedScenes) {
