@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/exec/exec_cpu.h"
@@ -27,42 +28,55 @@ struct Field {
   std::vector<Real4> pos;
 };
 
+constexpr double kDp = 0.02, kRho = 1000;
+const double kH = std::sqrt(2.0) * kDp;
+
 // Particles on a 2D lattice of spacing dp over [0, 1] x [0, 1] (x-z), velocity v(x), density
-// rho; runs StrainRatePass with a Newtonian law of viscosity mu.
+// rho, sorted into a cell list of 2h.
+struct Lattice {
+  std::size_t n = 0;
+  Buffer<CpuExec, Real4> pos, vel_rho;
+  std::unique_ptr<CellList<CpuExec>> cells;
+  explicit Lattice(const std::function<Vec3(Vec3)>& v) {
+    DomainSpec d;
+    d.dim = 2;
+    d.min = {0, 0, 0};
+    d.max = {1, 0, 1};
+    std::vector<Real4> p, vr;
+    for (int i = 0; i < 50; ++i)
+      for (int k = 0; k < 50; ++k) {
+        const Vec3 x{real((i + 0.5) * kDp), 0, real((k + 0.5) * kDp)};
+        const Vec3 u = v(x);
+        p.push_back(Real4{x.x, 0, x.z, code_as_real(kFluid)});
+        vr.push_back(Real4{u.x, u.y, u.z, real(kRho)});
+      }
+    n = p.size();
+    Buffer<CpuExec, Real4> tmp;
+    pos.upload(p);
+    vel_rho.upload(vr);
+    cells = std::make_unique<CellList<CpuExec>>(d, 2 * kH, n);
+    cells->sort(pos.data(), n);
+    cells->permute(pos, tmp);
+    cells->permute(vel_rho, tmp);
+  }
+  real mass() const { return real(kRho * kDp * kDp); }
+};
+
+// Runs StrainRatePass with a Newtonian law of viscosity mu on the lattice.
 Field run_pass(const std::function<Vec3(Vec3)>& v, double mu, int constitutive, int moments = 0) {
-  const double dp = 0.02, h = std::sqrt(2.0) * dp, rho = 1000;
-  DomainSpec d;
-  d.dim = 2;
-  d.min = {0, 0, 0};
-  d.max = {1, 0, 1};
-  std::vector<Real4> pos, vr;
-  for (int i = 0; i < 50; ++i)
-    for (int k = 0; k < 50; ++k) {
-      const Vec3 x{real((i + 0.5) * dp), 0, real((k + 0.5) * dp)};
-      const Vec3 u = v(x);
-      pos.push_back(Real4{x.x, 0, x.z, code_as_real(kFluid)});
-      vr.push_back(Real4{u.x, u.y, u.z, real(rho)});
-    }
-  const std::size_t n = pos.size();
-  Buffer<CpuExec, Real4> bpos, bvr, tmp;
-  bpos.upload(pos);
-  bvr.upload(vr);
-  CellList<CpuExec> cells(d, 2 * h, n);
-  cells.sort(bpos.data(), n);
-  cells.permute(bpos, tmp);
-  cells.permute(bvr, tmp);
+  Lattice l(v);
+  const std::size_t n = l.n;
   Buffer<CpuExec, real> nu(n), rate(n);
   Buffer<CpuExec, SymTensor> stress(n);
   rheology::AnyLaw law;
   law.id = rheology::LawId::newtonian;
   law.newtonian.mu = real(mu);
-  const real mass = real(rho * dp * dp);
-  StrainRatePass<WendlandC2> p{cells.view(), NeighbourListView{}, WendlandC2::make(h, 2), mass, mass, law, 1, constitutive,
-                               bpos.data(), bvr.data(), nu.data(), rate.data(), stress.data()};
+  StrainRatePass<WendlandC2> p{l.cells->view(), NeighbourListView{}, WendlandC2::make(real(kH), 2), l.mass(), l.mass(), law, 1,
+                               constitutive, l.pos.data(), l.vel_rho.data(), nu.data(), rate.data(), stress.data()};
   p.moments = moments;
   p.inv_dim = real(0.5);
   CpuExec::for_each(n, p);
-  return Field{nu.download(), rate.download(), stress.download(), bpos.download()};
+  return Field{nu.download(), rate.download(), stress.download(), l.pos.download()};
 }
 
 // Interior particles: more than one support (2h = 0.057 m) from every edge.
@@ -108,27 +122,12 @@ TEST(StrainRate, NormalisedMomentsMakeTheLatticeGradientExact) {
 // lattice's Laplacian moment (0.978 with h = sqrt(2) dp and eta^2 = 0.01 h^2) shows; normalised
 // (physics.viscous_moments), it is exact to float precision.
 double morris_acceleration(int moments) {
-  const double dp = 0.02, h = std::sqrt(2.0) * dp, rho = 1000, mu = 2.0, c = 5.0;
-  DomainSpec d;
-  d.dim = 2;
-  d.min = {0, 0, 0};
-  d.max = {1, 0, 1};
-  std::vector<Real4> pos, vr;
-  for (int i = 0; i < 50; ++i)
-    for (int k = 0; k < 50; ++k) {
-      const real x = real((i + 0.5) * dp), z = real((k + 0.5) * dp - 0.5);
-      pos.push_back(Real4{x, 0, z + real(0.5), code_as_real(kFluid)});
-      vr.push_back(Real4{real(c) * z * z, 0, 0, real(rho)});
-    }
-  const std::size_t n = pos.size();
-  Buffer<CpuExec, Real4> bpos, bvr, tmp;
-  bpos.upload(pos);
-  bvr.upload(vr);
-  CellList<CpuExec> cells(d, 2 * h, n);
-  cells.sort(bpos.data(), n);
-  cells.permute(bpos, tmp);
-  cells.permute(bvr, tmp);
-  const real mass = real(rho * dp * dp);
+  const double mu = 2.0, c = 5.0;
+  Lattice l([&](Vec3 x) { return Vec3{real(c) * (x.z - real(0.5)) * (x.z - real(0.5)), 0, 0}; });
+  const std::size_t n = l.n;
+  const double h = kH, rho = kRho;
+  const real mass = l.mass();
+  const auto& cells = *l.cells;
   InteractionParams ip;
   ip.grid = cells.view();
   ip.eos = TaitEos::make(rho, 10.0, 7.0);
@@ -149,11 +148,11 @@ double morris_acceleration(int moments) {
   Buffer<CpuExec, Real4> ace(n), body(n);
   Buffer<CpuExec, SymTensor> sps(n);
   ForcePass<WendlandC2, ViscosityKind::non_newtonian, DensityDiffusionKind::none> f{
-      ip, WendlandC2::make(real(h), 2), bpos.data(), bvr.data(), press.data(), sps.data(), nu.data(),
+      ip, WendlandC2::make(real(h), 2), l.pos.data(), l.vel_rho.data(), press.data(), sps.data(), nu.data(),
       ace.data(), visc_dt.data(), nu_pair.data(), body.data()};
   CpuExec::for_each(n, f);
   const auto a = ace.download();
-  const auto p = bpos.download();
+  const auto p = l.pos.download();
   double sum = 0;
   int k = 0;
   for (std::size_t i = 0; i < n; ++i)

@@ -145,19 +145,39 @@ ChannelProfile run_channel(const std::string& file, const std::vector<std::strin
 }
 
 // The paper's Carbopol in a body-force driven channel (cases/poiseuille2d_carbopol.toml),
-// here at dp = 5 mm (b/10) for 2 s, so that CI affords it; finer runs are recorded in
-// validation/results (README.md). Reports the L2 error of the profile against the exact
-// Herschel-Bulkley solution and the plug half-width against tau_y / G.
-TEST(Poiseuille, CarbopolHerschelBulkleyReported) {
+// here at dp = 5 mm (b/10) to 1.5 s (steady: the L2 changes by 2e-4 over the last 0.25 s), so
+// that CI affords it; finer runs are recorded in validation/results (README.md). At b/10 the
+// profile is far from the exact one (issue 3's 3 % needs b/40); what these tests check is
+// that the engine solves the discrete equations it means to: the steady state of those
+// equations, solved layer by layer by validation/scripts/poiseuille_layer_model.py (which
+// shares no code with Breach), has L2 28.62 % with DualSPHysics' operators (raw moments,
+// midpoint mirror) and 21.18 % with normalised moments and the distance mirror.
+struct CarbopolCase {
+  const char* name;
+  std::vector<std::string> sets;
+  double model_l2;  // validation/scripts/poiseuille_layer_model.py --dp b/10
+};
+
+void run_carbopol(const CarbopolCase& c) {
   const double tau_y = 57.12;
-  const ChannelProfile p = run_channel("poiseuille2d_carbopol.toml",
-                                       {"output.snapshot_interval=0", "run.dp=0.005", "run.t_end=2.0"}, tau_y, 15.35, 0.42);
-  std::printf("Poiseuille (Carbopol HB, DBC, SPH rate, Morris, dp = b/10, t = 2 s): L2 error %.4f of the exact "
-              "centreline speed; centreline %.4f m/s vs exact %.4f; plug half-width %.4f m vs tau_y/G = %.4f m\n",
-              p.l2, p.uc, p.ue, p.plug, tau_y / p.G);
-  // Measured 0.287 (README.md): far from issue 3's 3 %; the bound catches a regression.
-  EXPECT_LT(p.l2, 0.35);
+  std::vector<std::string> sets = {"output.snapshot_interval=0", "run.dp=0.005", "run.t_end=1.5"};
+  sets.insert(sets.end(), c.sets.begin(), c.sets.end());
+  const ChannelProfile p = run_channel("poiseuille2d_carbopol.toml", sets, tau_y, 15.35, 0.42);
+  std::printf("Poiseuille (Carbopol HB, DBC, SPH rate, Morris, %s, dp = b/10, t = 1.5 s): L2 error %.4f of the exact "
+              "centreline speed (layer model %.4f); centreline %.4f m/s vs exact %.4f; plug half-width %.4f m vs "
+              "tau_y/G = %.4f m\n",
+              c.name, p.l2, c.model_l2, p.uc, p.ue, p.plug, tau_y / p.G);
+  EXPECT_NEAR(p.l2, c.model_l2, 0.005);
   EXPECT_GT(p.uc, 0.5 * p.ue);
+}
+
+TEST(Poiseuille, CarbopolHerschelBulkleyMatchesLayerModel) {
+  run_carbopol({"raw moments, midpoint mirror", {}, 0.2862});
+}
+
+TEST(Poiseuille, CarbopolNormalisedMomentsDistanceMirrorMatchesLayerModel) {
+  run_carbopol({"normalised moments, distance mirror",
+                {"physics.viscous_moments=normalised", "physics.wall_mirror=distance"}, 0.2118});
 }
 
 // The power-law fluid of cases/poiseuille2d_powerlaw.toml (the Carbopol's K and n without

@@ -124,7 +124,22 @@ def solve(n_layers, mirror="midpoint", moments="raw", layers_wall=3):
     l2 = np.sqrt(np.mean((u - ue) ** 2)) / uc
     # plug half-width as poiseuille_report.py: largest |z| of a layer at >= 97 % of the centre speed
     plug = np.max(np.abs(zf[u >= 0.97 * u.max()]))
-    return dict(zf=zf, u=u, ue=ue, rate=rate, l2=l2, centre=u.max(), plug=plug, moments=(mom_g, mom_l), dp=dp)
+    return dict(zf=zf, u=u, ue=ue, rate=rate, l2=l2, centre=u.max(), plug=plug, plug_fit=fitted_yield_surface(zf, u),
+                moments=(mom_g, mom_l), dp=dp)
+
+
+def fitted_yield_surface(z, u):
+    """y0 of the best fit u = u_p - c (|z| - y0)_+^((n+1)/n) with the law's c (as poiseuille_report.py)."""
+    c = N_FLOW / (N_FLOW + 1) * (G / K) ** (1 / N_FLOW)
+    pw = (N_FLOW + 1) / N_FLOW
+    az = np.abs(z)
+    best, y_best = np.inf, 0.0
+    for y in np.arange(0.0, az.max(), 1e-5):
+        t = c * np.maximum(az - y, 0) ** pw
+        r = float(np.sum((u + t - np.mean(u + t)) ** 2))
+        if r < best:
+            best, y_best = r, y
+    return y_best
 
 
 def main():
@@ -133,13 +148,14 @@ def main():
     ap.add_argument("--profile", default=None, help="print the layer profile of this resolution (e.g. b/40)")
     a = ap.parse_args()
     print("exact centreline %.5f m/s, plug half-width tau_y/G %.1f mm" % (exact(np.array([0.0]))[0], 1e3 * TAU_Y / G))
-    print("%-6s %-9s %-11s %8s %10s %10s  %s" % ("dp", "mirror", "moments", "L2", "centre", "plug (mm)", "kernel moments (gradient, Morris)"))
+    print("%-6s %-9s %-11s %8s %10s %9s %9s  %s" % ("dp", "mirror", "moments", "L2", "centre", "97 % (mm)", "fit (mm)",
+                                                "kernel moments (gradient, Morris)"))
     for d in a.dp:
         n = 2 * int(d.split("/")[1])
         for mirror, moments in [("midpoint", "raw"), ("midpoint", "normalised"), ("distance", "raw"), ("distance", "normalised")]:
             r = solve(n, mirror, moments)
-            print("%-6s %-9s %-11s %7.2f%% %10.5f %10.1f  %.4f %.4f" % (d, mirror, moments, 100 * r["l2"], r["centre"],
-                                                               1e3 * r["plug"], *r["moments"]))
+            print("%-6s %-9s %-11s %7.2f%% %10.5f %9.1f %9.1f  %.4f %.4f" % (d, mirror, moments, 100 * r["l2"], r["centre"],
+                                                                   1e3 * r["plug"], 1e3 * r["plug_fit"], *r["moments"]))
     if a.profile:
         n = 2 * int(a.profile.split("/")[1])
         for mirror, moments in [("midpoint", "raw"), ("distance", "normalised")]:

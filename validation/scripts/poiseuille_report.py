@@ -67,9 +67,10 @@ def fitted_yield_surface(means, dp, law, G):
     In the sheared zone u = u_p - c (|z| - y0)^((n+1)/n), c = n/(n+1) (G/K)^(1/n)
     (PHYSICS.md 12.1). With c and the exponent from the law, u_p and y0 are fitted to every
     layer's mean speed by least squares (u_p in closed form for each y0 of a 1e-5 m grid). This
-    reads the yield surface from the whole profile's kinematics rather than from one threshold
-    (the 97 %-of-centreline half-width above, which the exact profile itself puts 0.9 mm beyond
-    tau_y / G)."""
+    reads the yield surface from the whole profile's kinematics rather than from one threshold:
+    the 97 %-of-centreline half-width above reads 35.6 mm on the exact profile itself sampled at
+    b/40 (36.2 at b/20), 6.5 mm beyond tau_y / G = 29.1 mm, because the exact profile leaves the
+    plug as (|z| - y0)^3.38; this fit gives 29.11 mm on it at every resolution."""
     n, K = law.get("n", 1.0), law["K"]
     c = n / (n + 1) * (G / K) ** (1 / n)
     pw = (n + 1) / n
