@@ -23,8 +23,9 @@ exactly (Picard iteration on the viscosity, a direct solve per iteration):
 It reproduces Breach's runs (b/10, midpoint, raw: 28.62 % against 28.63 % from `breach run`;
 normalised + distance: 21.18 % against 21.18 %), and so shows which error each choice leaves at
 resolutions a CPU cannot reach. The L2 error is over the fluid layers, relative to the exact
-centreline speed (PHYSICS.md 12.1), as validation/scripts/poiseuille_report.py computes it.
-Needs numpy.
+centreline speed (PHYSICS.md 12.1), as validation/scripts/poiseuille_report.py computes it, and
+so are the two plug half-widths: the largest |z| of a layer at >= 97 % of the centreline speed,
+and the yield surface fitted with the exact profile's shape. Needs numpy.
 """
 import argparse
 
