@@ -180,6 +180,21 @@ TEST(Poiseuille, CarbopolNormalisedMomentsDistanceMirrorMatchesLayerModel) {
                 {"physics.viscous_moments=normalised", "physics.wall_mirror=distance"}, 0.2118});
 }
 
+// The Newtonian channel through the non-Newtonian path (cases/poiseuille2d_newtonian_law.toml:
+// a power law of n = 1, DBC walls, b/20, 7.5 s = 3 diffusion times): issue 3's 1 % for a
+// Newtonian Poiseuille flow with DBC walls holds with normalised kernel moments and the
+// distance mirror (0.15 %); DualSPHysics' operators give 1.16 % (validation/results/poiseuille_moments.md).
+TEST(Poiseuille, NewtonianThroughTheLawWithinOnePercent) {
+  const ChannelProfile p = run_channel("poiseuille2d_newtonian_law.toml",
+                                       {"output.snapshot_interval=0", "physics.viscous_moments=normalised",
+                                        "physics.wall_mirror=distance"},
+                                       0, 1.0, 1.0);
+  std::printf("Poiseuille (Newtonian through the law path, DBC, normalised moments, distance mirror, b/20, 7.5 s): "
+              "L2 error %.4f of the exact centreline speed; centreline %.5f m/s vs exact %.5f\n",
+              p.l2, p.uc, p.ue);
+  EXPECT_LT(p.l2, 0.01);
+}
+
 // The power-law fluid of cases/poiseuille2d_powerlaw.toml (the Carbopol's K and n without
 // its yield stress; PHYSICS.md 12.1 with tau_y = 0), DBC walls, at dp = 5 mm (b/10) to 1 s:
 // steady from 0.6 s (L2 0.0253 at 0.6 s, 0.0257 at 1 s, 0.0255 at 2 s). Issue 3's 2 % needs
