@@ -13,10 +13,10 @@
 //      [ sum V W            sum V W (x_j - x_g)^T       ] [ f_g      ]   [ sum V f W      ]
 //      [ sum V grad W       sum V grad W (x_j - x_g)^T  ] [ grad f_g ] = [ sum V f grad W ]
 //    (4 x 4 in 3D, 3 x 3 on x-z in 2D), exact for linear fields; the fluid's pressure is its
-//    Tait pressure p_j = p(rho_j). Fallbacks as in mDBC: |det| < 1e-3, or a condition number
-//    above physics.corrected_condition_max, gives the Shepard values
-//    sum V f W / sum V W, the pressure with each neighbour's value carried to the node by the
-//    same momentum balance as below (Adami et al.'s form):
+//    Tait pressure p_j = p(rho_j). Fallbacks as in mDBC (a condition number above
+//    physics.corrected_condition_max keeps the smaller pressure of the two): |det| < 1e-3
+//    gives the Shepard values sum V f W / sum V W, the pressure with each neighbour's value
+//    carried to the node by the same momentum balance as below (Adami et al.'s form):
 //      p_g = sum V W (p_j + rho_j (g - a_wall) . (x_g - x_j)) / sum V W,
 //    so that a node just above a free surface (typically at a wall's top corner, where the
 //    system is singular) gets the hydrostatic extrapolation, about 0, and not the mean
@@ -132,9 +132,13 @@ struct GhostPass {
     real p_g = psum / shepard, rho_g = sys.b[0][1] / shepard;  // Shepard values
     real x[4][2] = {};
     const bool conditioned = sys.condition(kernel.h) <= condition_max;
-    if (conditioned && fabsf(sys.solve(x)) >= real(1e-3)) {  // first-order corrected values at x_g
-      p_g = x[0][0];
-      rho_g = x[0][1];
+    if (fabsf(sys.solve(x)) >= real(1e-3)) {  // first-order corrected values at x_g
+      // An ill-conditioned node may lower the wall's pressure, never raise it beyond its
+      // Shepard value (core/physics/small_solve.h, kCorrectedConditionMax).
+      if (conditioned || x[0][0] < p_g) {
+        p_g = x[0][0];
+        rho_g = x[0][1];
+      }
     }
 
     // Pressure: the Neumann condition integrated from x_g to x_b = x_g - g.

@@ -8,9 +8,11 @@
 //      [ sum V W            sum V W (x_j - x_g)^T       ] [ rho_g      ]   [ sum m W     ]
 //      [ sum V grad W       sum V grad W (x_j - x_g)^T  ] [ grad rho_g ] = [ sum m grad W ]
 //    (4 x 4 in 3D, 3 x 3 on x-z in 2D; the matrix is the identity with a full support);
-//    rho_b = rho_g + (x_b - x_g) . grad rho_g when |det| >= 1e-3 and the matrix's condition
-//    number (dimensionless with h) is at most physics.corrected_condition_max, else the
-//    Shepard value sum m W / sum V W; floored at rho0 (no suction onto the wall, as DBC);
+//    rho_b = rho_g + (x_b - x_g) . grad rho_g when |det| >= 1e-3, else the Shepard value
+//    sum m W / sum V W; when the matrix's condition number (dimensionless with h) exceeds
+//    physics.corrected_condition_max, the smaller of the two (an ill-conditioned node may
+//    soften the wall, never push harder than its Shepard value); floored at rho0 (no suction
+//    onto the wall, as DBC);
 //  * submerged check: a ghost node whose Shepard sum sum V W is below 0.1 sees no fluid:
 //    rho_b = rho0, v_b = v_wall (the particle stays a plain wall particle);
 //  * velocity, from the Shepard value v_g = sum V W v_j / sum V W and the wall's velocity
@@ -96,8 +98,11 @@ struct MdbcPass {
     real rho = sys.b[0][0] / shepard;  // the Shepard value
     real x[4][2] = {};
     const bool conditioned = sys.condition(kernel.h) <= condition_max;
-    if (conditioned && fabsf(sys.solve(x)) >= real(1e-3))
-      rho = x[0][0] - dot(Vec3{g4.x, g4.y, g4.z}, sys.gradient(x, 0));  // x_b - x_g = -g
+    if (fabsf(sys.solve(x)) >= real(1e-3)) {
+      const real rho1 = x[0][0] - dot(Vec3{g4.x, g4.y, g4.z}, sys.gradient(x, 0));  // x_b - x_g = -g
+      // An ill-conditioned node may soften the wall, never stiffen it beyond its Shepard value.
+      rho = conditioned ? rho1 : rmin(rho1, rho);
+    }
     out.w = rmax(rho, rho0);
     const Vec3 vg = (real(1) / shepard) * vsum;
     Vec3 vb = v_wall;

@@ -93,8 +93,10 @@ BREACH_HD real condition_inf(const real (&a_in)[4][4], int n) {
 
 // The largest condition number (of the moment matrix made dimensionless with h, see
 // CorrectedSystem::condition) at which the boundary modules trust the first-order corrected
-// values; above it they fall back to the Shepard ones. With a full kernel support the matrix
-// is the identity (condition 1); a node at a thin film or a free-surface corner sees fluid
+// values; above it they take the smaller of the first-order and Shepard values (a node may
+// soften the wall, never push harder than Shepard: a wall particle above a free surface, whose
+// node is ill-conditioned too, keeps its first-order value, floored at rho0). With a full
+// kernel support the matrix is the identity (condition 1); a node at a thin film or a free-surface corner sees fluid
 // on one side only, its matrix is nearly singular in one direction, and the extrapolation
 // rho_b = rho_g + (x_b - x_g) . grad rho_g then amplifies the noise of that film: on the
 // coarse 2D gate scene (tests/stability) a wall particle under the front's thin tip took

@@ -28,7 +28,7 @@ namespace {
 
 constexpr double kDp = 0.02, kRho0 = 1000;
 
-double rho_linear(double x, double y, double z) { return 1020 + 30 * x + 10 * y - 50 * z; }
+double rho_linear(double x, double y, double z, double dz = -50) { return 1020 + 30 * x + 10 * y + dz * z; }
 
 struct WallCase {
   int dim = 2;
@@ -39,6 +39,7 @@ struct WallCase {
   Vec3 body_velocity{0, 0, 0};
   Vec3 fluid_velocity{0.3f, 0.05f, 0.1f};
   bool far_ghosts = false;    // ghost nodes 1 m above the fluid (they see nothing)
+  double rho_dz = -50;        // d rho / dz of the fluid's linear density, kg/m^4
 };
 
 struct Result {
@@ -60,7 +61,7 @@ Result run(const WallCase& s) {
         const double z = (k + 0.5) * kDp;
         pos.push_back(Real4{real(x), real(y), real(z), code_as_real(kFluid)});
         const Vec3 v = s.fluid_velocity;
-        vr.push_back(Real4{v.x, s.dim == 3 ? v.y : real(0), v.z, real(rho_linear(x, y, z))});
+        vr.push_back(Real4{v.x, s.dim == 3 ? v.y : real(0), v.z, real(rho_linear(x, y, z, s.rho_dz))});
         ghost.push_back(Real4{0, 0, 0, 0});
       }
       for (int k = 0; k < 3; ++k) {
@@ -170,9 +171,11 @@ TEST(MdbcInterpolation, IllConditionedGhostNodeFallsBackToShepard) {
   // Two fluid rows (a thin film): the third wall layer's ghost node, 2.5 dp above the bed, sees
   // the film from above only. Its system passes the determinant test (det 2e-3 >= 1e-3) but
   // has a condition number near 100 (validation/scripts/corrected_condition.py), so the
-  // particle takes the Shepard value at its node; the first two layers' nodes (condition 6)
-  // keep the exact linear extrapolation. An extrapolation through such a node took a wall
-  // particle to 1265 kg/m^3 under the thin front of the coarse gate scene (tests/stability).
+  // particle may not take more than the Shepard value at its node: here the extrapolation
+  // (density rising downwards) is the larger, and the Shepard value is taken. The first two
+  // layers' nodes (condition 6) keep the exact linear extrapolation. An extrapolation through
+  // such a node took a wall particle to 1265 kg/m^3 under the thin front of the coarse gate
+  // scene (tests/stability).
   WallCase s;
   s.fluid_rows = 2;
   const Result r = run(s);
@@ -191,6 +194,21 @@ TEST(MdbcInterpolation, IllConditionedGhostNodeFallsBackToShepard) {
   });
   EXPECT_EQ(shepard, 20);
   EXPECT_EQ(exact, 40);
+}
+
+TEST(MdbcInterpolation, IllConditionedGhostNodeKeepsALowerExtrapolation) {
+  // The same film with the density falling downwards: the third layer's extrapolation is
+  // below its Shepard value, so it is kept (it only softens the wall; the floor at rho0 bounds
+  // it). At a free surface this is what keeps a wall particle above the waterline at rho0,
+  // where its Shepard value, from the particles below, would push.
+  WallCase s;
+  s.fluid_rows = 2;
+  s.rho_dz = 50;
+  const Result r = run(s);
+  const int n = for_each_interior_wall(r, 2, [&](const Real4& p, const Real4& v) {
+    EXPECT_NEAR(v.w, rho_linear(p.x, 0, p.z, s.rho_dz), 1e-2) << "wall particle at z = " << p.z;
+  });
+  EXPECT_EQ(n, 60);
 }
 
 TEST(CorrectedSystem, ConditionNumber) {
