@@ -25,7 +25,9 @@ struct BoundaryPairRule {
   // Density diffusion of a fluid particle that has a boundary neighbour: DBC cancels it
   // (DualSPHysics' rule for modes molteni and fourtakas, PHYSICS.md 4), mDBC keeps it.
   bool ddt_off_near_boundary = true;
-  // Boundary particles integrate continuity over their fluid neighbours (DBC).
+  // Boundary particles integrate continuity over their fluid neighbours (DBC). A module that
+  // sets false (Marrone ghosts) sets every boundary particle's density itself, and the fused
+  // pass skips their neighbour walk.
   bool boundary_continuity = true;
   // Non-Newtonian terms see a wall neighbour at the mirrored velocity 2 v_b - v_i (DBC: the
   // wall particle carries the wall's velocity; PHYSICS.md 11, pitfall 2). A module whose
@@ -41,6 +43,11 @@ struct BoundaryPairRule {
   // the fluid and never pulls it (scene physics.wall_tension = "none"; the engine sets it,
   // for every module).
   bool wall_pressure_no_tension = false;
+  // Only boundary particles without a ghost node integrate continuity (mDBC: the pass before
+  // every force pass overwrites the density of every particle that has one, so its continuity
+  // sum would be thrown away; the few without one, on a surface that no fluid can wet, keep
+  // DBC's rule). The engine then hands the fused pass the ghost offsets.
+  bool continuity_only_without_node = false;
 };
 
 // What a module sees in prepare(): the sorted particle arrays of the backend in use.

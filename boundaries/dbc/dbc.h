@@ -13,7 +13,7 @@ class DynamicBoundary final : public BoundaryModule {
  public:
   std::string name() const override { return "dbc"; }
   std::string reference() const override { return "Crespo et al. (2007), Comput. Mater. Contin. 5:173"; }
-  BoundaryPairRule pair_rule() const override { return BoundaryPairRule{true, true, true}; }
+  BoundaryPairRule pair_rule() const override { return BoundaryPairRule{}; }  // the defaults are DBC's
 };
 
 }  // namespace breach

@@ -25,10 +25,13 @@ class ModifiedDynamicBoundary final : public BoundaryModule {
     return "English et al. (2022), Comput. Part. Mech. 9:1, doi:10.1007/s40571-021-00403-3";
   }
   BoundaryPairRule pair_rule() const override {
-    BoundaryPairRule r{false, true, o_.slip == int(MdbcSlip::density)};
+    BoundaryPairRule r;
+    r.ddt_off_near_boundary = false;
+    r.wall_velocity_mirror = o_.slip == int(MdbcSlip::density);
     // no-slip-viscous and no-slip-wall: the inviscid terms' velocity in the particle, the
     // no-slip one in the viscous velocity field for the viscous terms (mdbc_pass.h)
     r.viscous_velocity_field = mdbc_viscous_field(o_.slip);
+    r.continuity_only_without_node = true;  // MdbcPass sets the density of every particle with a node
     return r;
   }
   std::size_t bytes_per_boundary_particle() const override {  // ghost offset (+ no-slip velocity)

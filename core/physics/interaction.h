@@ -76,7 +76,22 @@ struct InteractionParams {
   // distance to the wall surface; null: the midpoint mirror 2 v_wall - v_i.
   const Real4* wall_offset = nullptr;
   real wall_d_min = 0;
+  // The ghost offsets when the module's rule is continuity_only_without_node (mDBC), else null:
+  // a boundary particle with a node skips its neighbour walk here.
+  const Real4* boundary_node = nullptr;
 };
+
+// Whether boundary particle i walks its neighbours in the fused pass: only to integrate
+// continuity, and only where its module does not set its density itself. A walk it skips
+// changes no result: its accelerations are 0 anyway, its density is overwritten before it is
+// next read, and its contribution to the time step's viscous term, max_j h v_ij.r_ij /
+// (r^2 + eta^2), is the same pair term its fluid neighbours take from their side.
+BREACH_HD bool boundary_walks(const InteractionParams& p, int i) {
+  if (!p.rule.boundary_continuity) return false;
+  if (!p.boundary_node) return true;
+  const Real4 g = p.boundary_node[i];
+  return g.x == real(0) && g.y == real(0) && g.z == real(0);
+}
 
 // The mirror of a wall velocity for the viscous terms, v_i - v_b = beta (v_i - v_wall).
 // Midpoint mirror (offset null or zero): v_b = 2 v_wall - v_i, beta = 2, which puts the
@@ -159,6 +174,14 @@ struct ForcePass {
       return;
     }
     const bool fluid_i = is_fluid(ci);
+    if (!fluid_i && !boundary_walks(p, i)) {
+      ace_drho[i] = Real4{0, 0, 0, 0};
+      visc_dt[i] = 0;
+      if (p.force_code != code_t(-2)) body_force[i] = Real4{0, 0, 0, 0};
+      if constexpr (Visc == ViscosityKind::non_newtonian)
+        if (p.fda) nu_pair_max[i] = 0;
+      return;
+    }
     const Vec3 xi = xyz(pi4);
     const Real4 vi4 = vel_rho[i];
     const Vec3 vi = xyz(vi4);

@@ -537,6 +537,7 @@ class Engine final : public EngineBase {
     p.inv_dim = real(1.0 / s_.dim);
     p.wall_offset = s_.wall_mirror_distance ? ghost_.data() : nullptr;
     p.wall_d_min = real(0.5 * s_.dp);
+    p.boundary_node = p.rule.continuity_only_without_node && ghost_.size() ? ghost_.data() : nullptr;
     return p;
   }
 
