@@ -47,6 +47,8 @@ std::vector<Bench> benches() {
       {"dsph_107k_mdbc", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.boundary=mdbc"}},
       {"dsph_1m", "dambreak3d_dsph.toml", {"run.dp=0.0047"}},
       {"dsph_1m_mdbc", "dambreak3d_dsph.toml", {"run.dp=0.0047", "physics.boundary=mdbc"}},
+      {"dsph_107k_ghost", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.boundary=ghost"}},
+      {"dsph_1m_ghost", "dambreak3d_dsph.toml", {"run.dp=0.0047", "physics.boundary=ghost"}},
       {"carbopol_gate_300k_mdbc", "gate3d_carbopol.toml", {"run.dp=0.0045", "physics.boundary=mdbc"}},
       {"water_gate_300k_mdbc", "gate3d_water.toml", {"run.dp=0.0045", "physics.boundary=mdbc"}},
       {"carbopol_poiseuille_3k", "poiseuille2d_carbopol.toml", {"run.dp=0.00125"}},
