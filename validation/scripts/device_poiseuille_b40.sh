@@ -21,9 +21,14 @@ else
 fi
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader | tee -a runs/b40_nd.log
 ( timeout $limit $B/breach "${args[@]}" >> runs/b40_nd.log 2>&1; echo "breach rc=$?" >> runs/b40_nd.log ) &
+runner=$!
+# what has been written so far comes back even if the call is cut short (every 60 s)
+( while sleep 60; do tar czf $OUT/b40_nd.tgz.part runs/b40_nd runs/b40_nd.log 2>/dev/null && mv $OUT/b40_nd.tgz.part $OUT/b40_nd.tgz; done ) &
+saver=$!
 if [ "${2:-}" = tests ]; then
   STAGES="4" MEMCHECK_FILTER='-CpuGpuRun.*' MEMCHECK_TIMEOUT=200 bash .ci/device-perf
 fi
+wait $runner; kill $saver 2>/dev/null
 wait
 tail -n 5 runs/b40_nd.log
 tar czf $OUT/b40_nd.tgz runs/b40_nd runs/b40_nd.log
