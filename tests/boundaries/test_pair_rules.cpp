@@ -11,6 +11,7 @@
 // rule by one member, and mDBC walls were mirrored as DBC's: these checks catch that.
 #include <gtest/gtest.h>
 
+#include <utility>
 #include <vector>
 
 #include "boundaries/boundary_module.h"
@@ -20,11 +21,14 @@
 namespace breach {
 namespace {
 
-InteractionParams params_of(const BoundaryModule& m, const Real4* ghost) {
+// Whether particle 0 (no ghost node: no wetted surface) and particle 1 (a node 1 cm above
+// it) walk their neighbours in the fused pass, with module m's rule.
+std::pair<bool, bool> walks(const BoundaryModule& m) {
+  const std::vector<Real4> ghost = {Real4{0, 0, 0, 0}, Real4{0, 0, 0.01f, 0}};
   InteractionParams p{};
   p.rule = m.pair_rule();
-  p.boundary_node = p.rule.continuity_only_without_node ? ghost : nullptr;
-  return p;
+  p.boundary_node = p.rule.continuity_only_without_node ? ghost.data() : nullptr;
+  return {boundary_walks(p, 0), boundary_walks(p, 1)};
 }
 
 TEST(PairRules, DbcWallsIntegrateContinuityAndMirror) {
@@ -35,10 +39,7 @@ TEST(PairRules, DbcWallsIntegrateContinuityAndMirror) {
   EXPECT_FALSE(r.continuity_only_without_node);
   EXPECT_TRUE(r.wall_velocity_mirror);
   EXPECT_FALSE(r.viscous_velocity_field);
-  const std::vector<Real4> ghost = {Real4{0, 0, 0, 0}, Real4{0, 0, 0.01f, 0}};
-  const InteractionParams p = params_of(*m, ghost.data());
-  EXPECT_TRUE(boundary_walks(p, 0));
-  EXPECT_TRUE(boundary_walks(p, 1));  // DBC has no nodes to defer to
+  EXPECT_EQ(walks(*m), std::make_pair(true, true));  // DBC has no nodes to defer to
 }
 
 TEST(PairRules, MdbcWallsWithANodeSkipTheWalk) {
@@ -53,11 +54,7 @@ TEST(PairRules, MdbcWallsWithANodeSkipTheWalk) {
     EXPECT_TRUE(r.continuity_only_without_node);
     EXPECT_EQ(r.wall_velocity_mirror, slip == int(MdbcSlip::density));
     EXPECT_EQ(r.viscous_velocity_field, mdbc_viscous_field(slip));
-    // particle 0 has no node (no wetted surface), particle 1 one 1 cm above it
-    const std::vector<Real4> ghost = {Real4{0, 0, 0, 0}, Real4{0, 0, 0.01f, 0}};
-    const InteractionParams p = params_of(*m, ghost.data());
-    EXPECT_TRUE(boundary_walks(p, 0));
-    EXPECT_FALSE(boundary_walks(p, 1));
+    EXPECT_EQ(walks(*m), std::make_pair(true, false));
   }
 }
 
@@ -67,10 +64,7 @@ TEST(PairRules, GhostWallsNeverWalk) {
   EXPECT_FALSE(r.boundary_continuity);
   EXPECT_FALSE(r.wall_velocity_mirror);
   EXPECT_TRUE(r.viscous_velocity_field);
-  const std::vector<Real4> ghost = {Real4{0, 0, 0, 0}, Real4{0, 0, 0.01f, 0}};
-  const InteractionParams p = params_of(*m, ghost.data());
-  EXPECT_FALSE(boundary_walks(p, 0));
-  EXPECT_FALSE(boundary_walks(p, 1));
+  EXPECT_EQ(walks(*m), std::make_pair(false, false));
 }
 
 }  // namespace
