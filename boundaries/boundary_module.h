@@ -78,6 +78,8 @@ struct BoundaryOptions {
   int slip = 4;  // MdbcSlip: 0 density only, 1 no-slip, 2 free-slip, 3 no-slip-viscous, 4 no-slip-wall
   // mdbc, ghost: the corrected interpolation's condition-number bound (physics.corrected_condition_max)
   double condition_max = 20;  // = kCorrectedConditionMax (core/physics/small_solve.h)
+  // ghost: the no-slip velocity continued as a quadratic (physics.noslip_extrapolation)
+  bool quadratic_noslip = false;
 };
 
 class BoundaryModule {

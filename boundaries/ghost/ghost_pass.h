@@ -53,6 +53,14 @@
 //        velocity field (engine buffer, BoundaryPairRule::viscous_velocity_field):
 //                               v_b,visc = 2 v_wall - v_g
 //      (the field is null when no viscous term reads it, e.g. with artificial viscosity).
+//      The mirror continues a linear profile exactly but flips the sign of its curvature
+//      behind the wall. physics.noslip_extrapolation = "quadratic" continues the profile as a
+//      quadratic in the wall-normal coordinate s through v(0) = v_wall, v(d) = v_g and
+//      dv/ds(d) = (n . grad) v_g at the node (d = |g_b| / 2), all three from the first-order
+//      corrected interpolation (velocity as three more right-hand sides):
+//        v(-d) = 4 v_wall - 3 v_g + (g_b . grad) v_g,
+//      exact for quadratic profiles (the mirror is exact for linear ones); a node whose
+//      corrected system is singular or ill-conditioned keeps the mirror.
 // A boundary particle without a node (g = 0: no wetted surface) is a plain wall particle too.
 // Bodies only translate in Breach, so g_b and n travel unchanged with their particles.
 #pragma once
@@ -89,8 +97,16 @@ struct GhostPass {
   Real4* vel_rho;                 // boundary entries written: free-slip velocity, density
   Real4* viscous_velocity;        // boundary entries written: no-slip velocity (may be null)
   real condition_max = kCorrectedConditionMax;  // the corrected values' condition-number bound (small_solve.h)
+  bool quadratic_noslip = false;  // physics.noslip_extrapolation = "quadratic" (see the header)
 
   BREACH_HD void operator()(int i) const {
+    if (quadratic_noslip && viscous_velocity) set<5>(i);
+    else set<2>(i);
+  }
+
+  // K = 2: the fields p, rho at the node; K = 5: also the velocity (quadratic no-slip).
+  template <int K>
+  BREACH_HD void set(int i) const {
     const Real4 p4 = pos[i];
     const code_t c = code_of(p4);
     if (!is_boundary(c)) return;
@@ -107,9 +123,9 @@ struct GhostPass {
     const Vec3 g{g4.x, g4.y, g4.z};
     const Vec3 xg = xyz(p4) + g;
 
-    // Unknowns [f, df/dx, df/dz] in 2D, [f, df/dx, df/dy, df/dz] in 3D, for the two fields
-    // f = p, rho (core/physics/small_solve.h).
-    CorrectedSystem<2> sys(dim);
+    // Unknowns [f, df/dx, df/dz] in 2D, [f, df/dx, df/dy, df/dz] in 3D, for the fields
+    // f = p, rho (and vx, vy, vz when K = 5) (core/physics/small_solve.h).
+    CorrectedSystem<K> sys(dim);
     Vec3 vsum{0, 0, 0};
     real psum = 0;  // Shepard numerator of the pressure carried to the node
     const Vec3 ga = gravity - a_wall;
@@ -120,7 +136,10 @@ struct GhostPass {
       const real w = kernel.w(rr);
       const real vol = mass_fluid / vj.w;
       const real pj = eos.pressure(vj.w);
-      sys.add(r, w, kernel.f(rr) * r, vol, {vol * pj, vol * vj.w});  // grad W with respect to x_g
+      if constexpr (K == 5)
+        sys.add(r, w, kernel.f(rr) * r, vol, {vol * pj, vol * vj.w, vol * vj.x, vol * vj.y, vol * vj.z});
+      else
+        sys.add(r, w, kernel.f(rr) * r, vol, {vol * pj, vol * vj.w});  // grad W with respect to x_g
       vsum += (vol * w) * xyz(vj);
       psum += (vol * w) * (pj + vj.w * dot(ga, r));
     });
@@ -130,9 +149,10 @@ struct GhostPass {
       return;
     }
     real p_g = psum / shepard, rho_g = sys.b[0][1] / shepard;  // Shepard values
-    real x[4][2] = {};
+    real x[4][K] = {};
     const bool conditioned = sys.condition(kernel.h) <= condition_max;
-    if (fabsf(sys.solve(x)) >= real(1e-3)) {  // first-order corrected values at x_g
+    const bool solved = fabsf(sys.solve(x)) >= real(1e-3);
+    if (solved) {  // first-order corrected values at x_g
       // An ill-conditioned node may lower the wall's pressure, never raise it beyond its
       // Shepard value (core/physics/small_solve.h, kCorrectedConditionMax).
       if (conditioned || x[0][0] < p_g) {
@@ -152,7 +172,18 @@ struct GhostPass {
     const Vec3 v_slip = vg - (real(2) * dot(vg - v_wall, nrm)) * nrm;
     vel_rho[i] = Real4{v_slip.x, v_slip.y, v_slip.z, rho_b};
     if (viscous_velocity) {
-      const Vec3 v_ns = real(2) * v_wall - vg;
+      Vec3 v_ns = real(2) * v_wall - vg;
+      if constexpr (K == 5) {
+        // The quadratic continuation through the wall surface along the normal (see the
+        // header): v(0) = v_wall, v and its normal derivative at the node from the corrected
+        // interpolation, v_b = 4 v_wall - 3 v_g + (g . grad) v_g. A node whose system is
+        // singular or ill-conditioned keeps the mirror.
+        if (solved && conditioned) {
+          const Vec3 vc{x[0][2], x[0][3], x[0][4]};
+          const Vec3 dv{dot(g, sys.gradient(x, 2)), dot(g, sys.gradient(x, 3)), dot(g, sys.gradient(x, 4))};
+          v_ns = real(4) * v_wall - real(3) * vc + dv;
+        }
+      }
       viscous_velocity[i] = Real4{v_ns.x, v_ns.y, v_ns.z, 0};
     }
   }

@@ -96,7 +96,7 @@ struct MdbcPass {
       return;
     }
     real rho = sys.b[0][0] / shepard;  // the Shepard value
-    real x[4][2] = {};
+    real x[4][1] = {};
     const bool conditioned = sys.condition(kernel.h) <= condition_max;
     if (fabsf(sys.solve(x)) >= real(1e-3)) {
       const real rho1 = x[0][0] - dot(Vec3{g4.x, g4.y, g4.z}, sys.gradient(x, 0));  // x_b - x_g = -g

@@ -66,8 +66,9 @@ struct InteractionParams {
   // Symplectic predictor's), and when shifting is off.
   int shift_mode = kShiftNone;
   Real4* shift = nullptr;
-  // Non-Newtonian, Morris form (physics.viscous_moments = "normalised"): the viscous sum is
-  // divided by its kernel moment over the particle's neighbours (see kernel_moment_factor).
+  // The Morris form (physics.viscous_moments = "normalised"; the non-Newtonian term, or the
+  // laminar one, not SPS's stress): the viscous sum is divided by its kernel moment over the
+  // particle's neighbours (see kernel_moment_factor).
   int viscous_moments = 0;
   real inv_dim = real(1) / real(3);  // 1 / dim, for the moments
   // Non-Newtonian with a mirrored wall velocity (DBC; physics.wall_mirror = "distance"): the
@@ -302,7 +303,13 @@ struct ForcePass {
         }
       } else {
         const Vec3 vv = (!fluid_j && p.viscous_velocity) ? vi - xyz(p.viscous_velocity[j]) : vij;
-        acc += (m_j * real(4) * p.nu * (fr * r2) * inv_r2e / (rho_i + rho_j)) * vv;
+        const Vec3 a_lam = (m_j * real(4) * p.nu * (fr * r2) * inv_r2e / (rho_i + rho_j)) * vv;
+        acc += a_lam;
+        if (p.viscous_moments) {  // the laminar Morris term: its sum and its moment (as above)
+          acc_visc += a_lam;
+          if (cj == p.force_code) acc_visc_body += a_lam;
+          visc_moment -= (m_j / rho_j) * fr * r2 * r2 * inv_r2e;
+        }
         if constexpr (Visc == ViscosityKind::laminar_sps) {
           SymTensor t = tau_i;
           if (fluid_j) {
@@ -342,7 +349,7 @@ struct ForcePass {
                           p.rule.ddt_off_near_boundary;
       if (fluid_i && !cancel) drho += p.ddt_coef * ddt;
     }
-    if constexpr (Visc == ViscosityKind::non_newtonian) {
+    if constexpr (Visc != ViscosityKind::artificial) {
       if (p.viscous_moments && fluid_i) {  // the viscous sum divided by its moment
         const real extra = kernel_moment_factor(visc_moment * p.inv_dim) - real(1);
         acc += extra * acc_visc;

@@ -3,17 +3,21 @@
 // neighbours j of the node, and the small dense solve.
 //   [ sum V W            sum V W (x_j - x_g)^T       ] [ f_g      ]   [ sum w_f W      ]
 //   [ sum V grad W       sum V grad W (x_j - x_g)^T  ] [ grad f_g ] = [ sum w_f grad W ]
-// (4 x 4 in 3D, 3 x 3 on x-z in 2D), for up to two fields f at once, each with its
-// right-hand-side weight w_f (V_j f_j; mDBC's density passes m_j, the same thing).
+// (4 x 4 in 3D, 3 x 3 on x-z in 2D), for up to five fields f at once (the ghosts' pressure,
+// density and, for the quadratic no-slip velocity, the three velocity components), each with
+// its right-hand-side weight w_f (V_j f_j; mDBC's density passes m_j, the same thing).
 #pragma once
 
 #include "core/exec/hd.h"
 
 namespace breach {
 
-// Solves a x = b for k right-hand sides (n <= 4, k <= 2) by Gaussian elimination with partial
+// Solves a x = b for the K right-hand sides (n <= 4) by Gaussian elimination with partial
 // pivoting, in place; returns the determinant of a (0 when singular; x is then left unset).
-BREACH_HD real solve_small_rhs(real a[4][4], real b[4][2], int n, int k, real x[4][2]) {
+// Each right-hand side is eliminated on its own, so a column's result does not depend on K.
+template <int K>
+BREACH_HD real solve_small_rhs(real a[4][4], real b[4][K], int n, real x[4][K]) {
+  constexpr int k = K;
   real det = 1;
   for (int c = 0; c < n; ++c) {
     int p = c;
@@ -106,13 +110,13 @@ BREACH_HD real condition_inf(const real (&a_in)[4][4], int n) {
 // in validation/results/mdbc_condition.md.
 inline constexpr real kCorrectedConditionMax = real(20);
 
-// The moment system of the corrected interpolation for K <= 2 fields, summed pair by pair.
+// The moment system of the corrected interpolation for K <= 5 fields, summed pair by pair.
 template <int K>
 struct CorrectedSystem {
-  static_assert(K >= 1 && K <= 2, "one or two fields");
+  static_assert(K >= 1 && K <= 5, "one to five fields");
   int dim;
   real a[4][4] = {};
-  real b[4][2] = {};
+  real b[4][K] = {};
 
   BREACH_HD explicit CorrectedSystem(int d) : dim(d) {}
   BREACH_HD int size() const { return dim == 2 ? 3 : 4; }
@@ -151,10 +155,10 @@ struct CorrectedSystem {
 
   // Solves in place (the sums are consumed): x[0][k] is f_k at the node, x[1..][k] its
   // gradient (see gradient()). Returns the determinant (0 when singular, x then unset).
-  BREACH_HD real solve(real x[4][2]) { return solve_small_rhs(a, b, size(), K, x); }
+  BREACH_HD real solve(real x[4][K]) { return solve_small_rhs<K>(a, b, size(), x); }
 
   // The gradient of field k from a solution, as a 3-vector (y component 0 in 2D).
-  BREACH_HD Vec3 gradient(const real x[4][2], int k) const {
+  BREACH_HD Vec3 gradient(const real x[4][K], int k) const {
     return dim == 2 ? Vec3{x[1][k], real(0), x[2][k]} : Vec3{x[1][k], x[2][k], x[3][k]};
   }
 };

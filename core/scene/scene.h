@@ -156,6 +156,9 @@ struct PhysicsSpec {
   // node (dimensionless with h; 1 for a full support) at which its first-order values are
   // used; above it, the Shepard ones (core/physics/small_solve.h).
   double corrected_condition_max = 20;  // = kCorrectedConditionMax
+  // ghost only: how the no-slip velocity of the viscous terms continues through the wall,
+  // "mirror" (2 v_wall - v_g) or "quadratic" (boundaries/ghost/ghost_pass.h).
+  std::string noslip_extrapolation = "mirror";
   InitialDensity initial_density = InitialDensity::hydrostatic;
   // Particle shifting: dr = A h |v| dt grad C (PHYSICS.md 6). A < 0 moves particles down the
   // concentration gradient (DualSPHysics' ShiftCoef, default -2). free_surface: the threshold

@@ -455,7 +455,7 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
                  "integrator", "verlet_steps", "verlet_filter", "cfl", "boundary", "initial_density", "shear_rate",
                  "viscous_form", "viscous_moments", "wall_mirror", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
-                 "wall_contact", "wall_contact_distance", "corrected_condition_max", "shifting", "shifting_coefficient",
+                 "wall_contact", "wall_contact_distance", "corrected_condition_max", "noslip_extrapolation", "shifting", "shifting_coefficient",
                  "shifting_free_surface"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
                                            {"cubic", KernelKind::cubic}};
@@ -553,6 +553,18 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
     if (ph.boundary != "mdbc" && ph.boundary != "ghost")
       fail(n, p.key("corrected_condition_max"), "only used with boundary = 'mdbc' or 'ghost'");
     ph.corrected_condition_max = v;
+  }
+  static const Choices<std::string> extrapolations{{"mirror", "mirror"}, {"quadratic", "quadratic"}};
+  if (const auto ne = opt_choice(p, "noslip_extrapolation", extrapolations)) {
+    if (*ne == "quadratic" && ph.boundary != "ghost")
+      fail(p.get("noslip_extrapolation"), p.key("noslip_extrapolation"),
+           "'quadratic' continues the ghosts' no-slip velocity (boundary = 'ghost'); got boundary = '" + ph.boundary +
+               "'");
+    if (*ne == "quadratic" && ph.viscosity == ViscosityKind::artificial)
+      fail(p.get("noslip_extrapolation"), p.key("noslip_extrapolation"),
+           "'quadratic' shapes the wall velocity the viscous terms see; artificial viscosity reads the free-slip "
+           "one (set physics.viscosity = 'laminar' or 'laminar+sps')");
+    ph.noslip_extrapolation = *ne;
   }
   if (const auto sl = opt_choice(p, "mdbc_slip", slips)) {
     if (ph.boundary == "ghost")

@@ -565,7 +565,8 @@ class Engine final : public EngineBase {
                                              Vec3{real(s_.gravity[0]), real(s_.gravity[1]), real(s_.gravity[2])},
                                              bk, BodyAccelerations{}, pos_.data(), ghost_.data(), vel_rho_.data(),
                                              viscous_vel_.size() ? viscous_vel_.data() : nullptr,
-                                             real(boundary_->options().condition_max)});
+                                             real(boundary_->options().condition_max),
+                                             boundary_->options().quadratic_noslip});
     }
   }
 

@@ -25,12 +25,15 @@ std::vector<std::string> SolverSetup::active_effects() const {
     if (wall_mirror_distance) e.push_back("wall_mirror:distance");
   } else {
     e.push_back(std::string("viscosity:") + to_string(viscosity));
+    if (viscous_moments) e.push_back("viscous_moments:normalised");
   }
   if (density_diffusion != DensityDiffusionKind::none)
     e.push_back(std::string("density_diffusion:") + to_string(density_diffusion));
   e.push_back(std::string("integrator:") + to_string(integrator));
   e.push_back("boundary:" + boundary +
-              (boundary == "mdbc" ? std::string("(") + kMdbcSlipNames[boundary_options.slip] + ")" : std::string()));
+              (boundary == "mdbc"                                ? std::string("(") + kMdbcSlipNames[boundary_options.slip] + ")"
+               : boundary == "ghost" && boundary_options.quadratic_noslip ? std::string("(quadratic-noslip)")
+                                                                          : std::string()));
   if (!wall_tension) e.push_back("wall_tension:none");
   if (wall_contact_distance > 0) e.push_back("wall_contact:clamp");
   if (shifting != ShiftingKind::none)
@@ -113,10 +116,18 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
     s.eta_rest = s.law.apparent_viscosity(0);
     s.nu = 0;  // the laminar term is off; the law gives the viscosity
   }
-  if (!mat.non_newtonian() && (ph.viscous_moments != "raw" || ph.wall_mirror != "midpoint"))
-    throw SceneError(scene.file, 0, ph.viscous_moments != "raw" ? "physics.viscous_moments" : "physics.wall_mirror",
+  if (!mat.non_newtonian() && ph.wall_mirror != "midpoint")
+    throw SceneError(scene.file, 0, "physics.wall_mirror",
                      std::string("only used with a non-Newtonian material (a rheology law); material '") + mat.name +
                          "' is Newtonian");
+  if (!mat.non_newtonian() && ph.viscous_moments != "raw") {
+    // A Newtonian fluid: the laminar Morris term is normalised (SPS's stress term is not).
+    if (ph.viscosity == ViscosityKind::artificial)
+      throw SceneError(scene.file, 0, "physics.viscous_moments",
+                       "'normalised' applies to the Morris viscous term; artificial viscosity has none (set "
+                       "physics.viscosity = 'laminar' or 'laminar+sps')");
+    s.viscous_moments = true;
+  }
   s.alpha = ph.artificial_alpha;
   s.alpha_bound = ph.artificial_alpha * ph.viscosity_bound_factor;
   s.ddt_delta = ph.density_diffusion_delta;
@@ -150,6 +161,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   if (s.boundary_options.slip >= int(std::size(kMdbcSlipNames)))
     throw std::invalid_argument("unknown physics.mdbc_slip '" + ph.mdbc_slip + "'");
   s.boundary_options.condition_max = ph.corrected_condition_max;
+  s.boundary_options.quadratic_noslip = ph.noslip_extrapolation == "quadratic";
   const bool has_normals = uses_ghost_offsets(make_boundary_module(s.boundary, s.boundary_options)->prepare_kind());
   {
     const std::string contact = ph.wall_contact.empty() ? (has_normals ? "clamp" : "none") : ph.wall_contact;

@@ -11,7 +11,9 @@
 //    accelerating body (uniform fluid velocity: v_g exact) v_wall and a_wall are the body's;
 //  * fluid on one line (singular system): the Shepard values at the node, the pressure with
 //    each neighbour's value carried hydrostatically to the node;
-//  * a node that sees no fluid, and a particle without a node: rho0 and the wall velocity.
+//  * a node that sees no fluid, and a particle without a node: rho0 and the wall velocity;
+//  * the quadratic no-slip continuation on a shear profile with curvature, against the
+//    profile itself behind the wall (where the mirror is off by twice the curvature term).
 // Fluid fills the half-space s > 0 on a lattice (s = z for a bed, s = x for a side wall);
 // wall particles sit at s = -(k + 1/2) dp, k = 0..2, with nodes mirrored across s = 0 (what
 // boundaries/normals computes for a flat wall). Tolerances: 0.5 Pa on pressures of 2-4 kPa
@@ -19,7 +21,9 @@
 // against a hydrostatic correction of rho g 2 d = 196 to 980 Pa here; 1e-5 m/s on velocities.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <vector>
 
@@ -47,6 +51,7 @@ struct GhostCase {
   bool far_ghosts = false;    // nodes 1 m into the fluid side, beyond the fluid (they see nothing)
   bool no_ghosts = false;     // g = 0: no wetted surface
   bool viscous_field = true;  // pass a viscous velocity field (null otherwise)
+  bool quadratic = false;     // physics.noslip_extrapolation = "quadratic"
   std::function<double(double, double, double)> pressure = p_linear;
   std::function<Vec3(double, double, double)> velocity = v_linear;
 };
@@ -109,7 +114,8 @@ Result run(const GhostCase& s) {
   acc.value[0] = s.body_acceleration;
   const real mass = real(kRho0 * std::pow(kDp, s.dim));
   GhostPass<WendlandC2> p{cells.view(), WendlandC2::make(h, s.dim), kEos, mass, s.dim, kGravity, bodies, acc,
-                          bpos.data(), bghost.data(), bvr.data(), s.viscous_field ? bvisc.data() : nullptr};
+                          bpos.data(), bghost.data(), bvr.data(), s.viscous_field ? bvisc.data() : nullptr,
+                          kCorrectedConditionMax, s.quadratic};
   CpuExec::for_each(n, p);
   return Result{bpos.download(), bvr.download(), bghost.download(), bvisc.download()};
 }
@@ -315,6 +321,66 @@ TEST(GhostPass, WithoutViscousFieldTheParticleValuesAreTheSame) {
     EXPECT_EQ(ra.vel_rho[i].w, rb.vel_rho[i].w);
   }
   for (const Real4& v : rb.visc) EXPECT_EQ(v.x, -9);  // untouched
+}
+
+}  // namespace
+}  // namespace breach
+
+namespace breach {
+namespace {
+
+// A wall-parallel velocity u(s) = a s + c s^2 (s the distance from the wall into the fluid,
+// the wall at rest), the near-wall part of a film flowing under gravity. The mirror gives the
+// ghost at s_b < 0 the value -u(-s_b) = a s_b - c s_b^2, off by 2 c s_b^2 from the profile's
+// continuation u(s_b); the quadratic rule continues the profile. Compared layer by layer
+// (worst ghost with a complete support along the wall), on a bed and on a side wall, in 2D
+// and 3D. Measured (dp = 20 mm, a = 3 1/s, c = -20 1/(m s); errors in m/s; 2D, 3D):
+//   ghost depth       0.5 dp          1.5 dp          2.5 dp
+//   mirror            0.018, 0.017    0.040, 0.039    0.106, 0.107
+//   quadratic         0.014, 0.017    0.011, 0.005    0.018, 0.020
+// In the first layer both are limited by the node's one-sided support (the mirror by the
+// Shepard value's lean into the fluid, the quadratic rule by the corrected gradient's O(c h)
+// error for a quadratic field); deeper, where the nodes see a full support, the quadratic
+// rule removes most of the mirror's curvature error.
+TEST(GhostPass, QuadraticNoSlipContinuesACurvedShearProfile) {
+  constexpr double a = 3.0, c = -20.0;  // 1/s, 1/(m s): u'' = 2c
+  for (int dim : {2, 3})
+    for (char wall : {'z', 'x'}) {
+      GhostCase s;
+      s.dim = dim;
+      s.wall = wall;
+      s.velocity = [wall](double x, double, double z) {
+        const double n = wall == 'z' ? z : x;
+        const real u = real(a * n + c * n * n);
+        return wall == 'z' ? Vec3{u, 0, 0} : Vec3{0, 0, u};
+      };
+      double worst[2][3] = {};  // [mirror, quadratic][layer]
+      for (int quadratic : {0, 1}) {
+        s.quadratic = quadratic == 1;
+        const Result r = run(s);
+        for_each_interior_wall(r, s, [&](const Real4& xb, const Vec3&, const Real4&, const Real4& vv) {
+          const double sb = wall == 'z' ? xb.z : xb.x;
+          const int layer = int(std::lround(-sb / kDp - 0.5));
+          ASSERT_GE(layer, 0);
+          ASSERT_LE(layer, 2);
+          const double got = wall == 'z' ? vv.x : vv.z;
+          worst[quadratic][layer] = std::max(worst[quadratic][layer], std::abs(got - (a * sb + c * sb * sb)));
+          EXPECT_NEAR(wall == 'z' ? vv.z : vv.x, 0.0, 1e-4) << "no normal velocity from a tangential flow";
+        });
+      }
+      for (int layer = 0; layer < 3; ++layer) {
+        const double flaw = std::abs(2 * c * std::pow((layer + 0.5) * kDp, 2));
+        std::printf("%dD %c wall, ghost %.1f dp deep: error mirror %.4f, quadratic %.4f m/s (mirror's curvature "
+                    "term %.4f)\n",
+                    dim, wall, layer + 0.5, worst[0][layer], worst[1][layer], flaw);
+        // The first layer: no worse than the mirror (3D: 0.0170 against 0.0173 m/s).
+        EXPECT_LT(worst[1][layer], 1.05 * worst[0][layer]) << dim << "D, " << wall << " wall, layer " << layer;
+        if (layer > 0) {  // nodes with a (nearly) full support: most of the curvature term removed
+          EXPECT_GT(worst[0][layer], 0.9 * flaw) << dim << "D, " << wall << " wall, layer " << layer;
+          EXPECT_LT(worst[1][layer], 0.35 * flaw) << dim << "D, " << wall << " wall, layer " << layer;
+        }
+      }
+    }
 }
 
 }  // namespace

@@ -506,6 +506,10 @@ const BadCase kBadCases[] = {
      "'distance' mirrors DBC wall velocities"},
     {"viscous_moments_constitutive.toml", {}, nullptr, 17, "physics.viscous_moments",
      "'normalised' applies to the Morris form"},
+    {"noslip_quadratic_with_mdbc.toml", {}, nullptr, 18, "physics.noslip_extrapolation",
+     "'quadratic' continues the ghosts' no-slip velocity (boundary = 'ghost'); got boundary = 'mdbc'"},
+    {"noslip_quadratic_artificial.toml", {}, nullptr, 18, "physics.noslip_extrapolation",
+     "artificial viscosity reads the free-slip one"},
 };
 
 TEST(SceneReader, MalformedScenes) {

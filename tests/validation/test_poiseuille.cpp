@@ -87,6 +87,19 @@ TEST(Poiseuille, NewtonianWithGhostWallsWithinOnePercent) {
   EXPECT_LT(r.l2, 0.01);
 }
 
+// Ghost walls with the consistent pair of operators: the Morris term normalised by its kernel
+// moment (0.978 on the lattice: the raw term is 2 % weak) and the no-slip velocity continued
+// as a quadratic behind the wall (the mirror flips the profile's curvature). Either alone is
+// worse than the default (1.31 %, 1.48 %): the default's 0.64 % is the mirror's extra drag
+// offsetting the weak Morris term. Together, measured 0.043 % (centreline 0.04996 m/s vs
+// 0.05; validation/results/ghost_noslip_quadratic.md). The bound is 4x the measurement; the
+// default pair could not pass it.
+TEST(Poiseuille, NewtonianWithGhostWallsNormalisedQuadraticWithinPointTwoPercent) {
+  const NewtonianResult r = run_newtonian({"physics.boundary=ghost", "physics.viscous_moments=normalised",
+                                           "physics.noslip_extrapolation=quadratic"});
+  EXPECT_LT(r.l2, 0.002);
+}
+
 }  // namespace
 }  // namespace breach
 
