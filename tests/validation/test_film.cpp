@@ -1,0 +1,87 @@
+// A viscous film flowing down an incline (cases/film2d_inclined.toml): a no-slip bed below, a
+// free surface above, the steady Nusselt profile u(z) = (g_x / nu) (H z - z^2 / 2) with zero
+// shear stress at the surface z = H. It tests the viscous term next to a wall and at a
+// truncated kernel support at once, which the channel flows (two walls) and the slump (no
+// analytical profile) do not. Measured (t = 1.5 s, H = 20 dp; L2 of the fluid particles'
+// u against the profile, in units of the surface speed 0.02 m/s; surface: the top layer's
+// mean speed against the profile there; validation/results/film_free_surface.md):
+//   DBC 7.19 % (surface +8.1 %), mDBC 0.87 % (+0.8 %), ghost 0.91 % (+0.5 %),
+//   ghost with the normalised Morris term and the quadratic no-slip 2.07 % (-2.3 %).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "tests/support/run_helpers.h"
+
+namespace breach {
+namespace {
+
+struct FilmResult {
+  double l2 = 0, surface_ratio = 0, top_z = 0;
+};
+
+FilmResult run_film(const std::vector<std::string>& extra) {
+  std::vector<std::string> sets = {"output.snapshot_interval=0"};
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  const Scene scene = read_scene(testing::case_path("film2d_inclined.toml"), sets);
+  RunOptions opt;
+  opt.out_dir = testing::temp_dir("run");
+  opt.backend = "cpu";
+  opt.quiet = true;
+  FilmResult res;
+  const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup& s) {
+    if (e.time() < s.t_end - 1e-9) return;
+    const HostSnapshot snap = e.snapshot();
+    const double H = 0.02, g = s.gravity[0], nu = s.nu, us = g * H * H / (2 * nu);
+    auto exact = [&](double z) { return g / nu * (H * z - z * z / 2); };
+    double sum2 = 0, top = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < snap.size(); ++i)
+      if (snap.code[i] == kFluid) top = std::max(top, double(snap.position[i].z));
+    double us_sim = 0, us_exact = 0;
+    std::size_t nt = 0;
+    for (std::size_t i = 0; i < snap.size(); ++i) {
+      if (snap.code[i] != kFluid) continue;
+      const double z = snap.position[i].z, u = snap.velocity_density[i].x;
+      sum2 += (u - exact(z)) * (u - exact(z));
+      ++n;
+      if (z > top - 0.5 * s.dp) {
+        us_sim += u;
+        us_exact += exact(z);
+        ++nt;
+      }
+    }
+    res.l2 = std::sqrt(sum2 / double(n)) / us;
+    res.surface_ratio = us_sim / us_exact;
+    res.top_z = top;
+  }));
+  EXPECT_TRUE(r.completed) << r.error;
+  EXPECT_EQ(r.particles_out, 0);
+  std::printf("Film (%s): L2 error %.4f of the surface speed; top layer at %.2f of its exact speed, z = %.5f m\n",
+              scene.physics.boundary.c_str(), res.l2, res.surface_ratio, res.top_z);
+  return res;
+}
+
+// Ghost walls (defaults): within 1.5 % (measured 0.91 %), surface within 2 %, and the film
+// keeps its depth (top layer dp/2 below H = 0.02 m, to within a tenth of dp).
+TEST(Film, InclinedFilmWithGhostWallsMatchesNusselt) {
+  const FilmResult r = run_film({"physics.boundary=ghost"});
+  EXPECT_LT(r.l2, 0.015);
+  EXPECT_NEAR(r.surface_ratio, 1.0, 0.02);
+  EXPECT_NEAR(r.top_z, 0.0195, 1e-4);
+}
+
+// DBC reported: its no-slip lies behind the wall surface, so the film runs fast (measured
+// 7.2 %, surface +8 %); the bounds catch a regression and the sign.
+TEST(Film, InclinedFilmWithDbcRunsFast) {
+  const FilmResult r = run_film({"physics.boundary=dbc"});
+  EXPECT_LT(r.l2, 0.10);
+  EXPECT_GT(r.surface_ratio, 1.03);
+}
+
+}  // namespace
+}  // namespace breach
