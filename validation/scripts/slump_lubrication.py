@@ -39,16 +39,17 @@ def front(dx, times, g=9.81, nu=0.01543, L0=0.30, H0=0.152, L=1.5):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dx", type=float, nargs="*", default=[0.004, 0.002, 0.001])
+    ap.add_argument("--times", type=float, nargs="*", default=[1.0, 2.0], help="s (default 1 2)")
     a = ap.parse_args()
     g, nu, A = 9.81, 0.01543, 0.30 * 0.152
-    print("| dx (mm) | front at 1 s (m) | vs Huppert | front at 2 s (m) | vs Huppert |")
-    print("|---|---|---|---|---|")
+    times = sorted(a.times)
+    hup = {t: 1.411 * (g * A**3 * t / (3 * nu)) ** 0.2 for t in times}
+    print("| dx (mm) | " + " | ".join(f"front at {t:g} s (m) | vs Huppert" for t in times) + " |")
+    print("|---|" + "---|---|" * len(times))
     for dx in a.dx:
-        f = front(dx, [1.0, 2.0])
-        hup = {t: 1.411 * (g * A**3 * t / (3 * nu)) ** 0.2 for t in f}
-        print(f"| {dx * 1e3:g} | {f[1.0]:.4f} | {100 * (f[1.0] / hup[1.0] - 1):+.2f} % | {f[2.0]:.4f} | "
-              f"{100 * (f[2.0] / hup[2.0] - 1):+.2f} % |")
-    print(f"Huppert: {1.411 * (g * A**3 / (3 * nu)) ** 0.2:.4f} m at 1 s, {1.411 * (g * A**3 * 2 / (3 * nu)) ** 0.2:.4f} m at 2 s")
+        f = front(dx, times)
+        print(f"| {dx * 1e3:g} | " + " | ".join(f"{f[t]:.4f} | {100 * (f[t] / hup[t] - 1):+.2f} %" for t in times) + " |")
+    print("Huppert: " + ", ".join(f"{hup[t]:.4f} m at {t:g} s" for t in times))
 
 
 if __name__ == "__main__":
