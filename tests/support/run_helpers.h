@@ -67,4 +67,23 @@ inline ObserverFactory probes_and(std::function<void(EngineBase&, const SolverSe
   };
 }
 
+// Runs a case on the CPU into a temporary directory, quietly, with its probes and no snapshots
+// (a set may override that), and calls at_end(snapshot, setup) once, when the run reaches t_end.
+// The scene read is stored in *scene when given.
+inline RunResult run_case_to_end(const std::string& file, std::vector<std::string> sets,
+                                 const std::function<void(const HostSnapshot&, const SolverSetup&)>& at_end,
+                                 Scene* scene = nullptr) {
+  sets.insert(sets.begin(), "output.snapshot_interval=0");
+  const Scene sc = read_scene(case_path(file), sets);
+  if (scene) *scene = sc;
+  RunOptions opt;
+  opt.out_dir = temp_dir("run");
+  opt.backend = "cpu";
+  opt.quiet = true;
+  return run_scene(sc, opt, probes_and([&](EngineBase& e, const SolverSetup& s) {
+    if (e.time() < s.t_end - 1e-9) return;
+    at_end(e.snapshot(), s);
+  }));
+}
+
 }  // namespace breach::testing

@@ -25,25 +25,17 @@ struct FilmResult {
 };
 
 FilmResult run_film(const std::vector<std::string>& extra) {
-  std::vector<std::string> sets = {"output.snapshot_interval=0"};
-  sets.insert(sets.end(), extra.begin(), extra.end());
-  const Scene scene = read_scene(testing::case_path("film2d_inclined.toml"), sets);
-  RunOptions opt;
-  opt.out_dir = testing::temp_dir("run");
-  opt.backend = "cpu";
-  opt.quiet = true;
   FilmResult res;
-  const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup& s) {
-    if (e.time() < s.t_end - 1e-9) return;
-    const HostSnapshot snap = e.snapshot();
+  Scene scene;
+  const RunResult r = testing::run_case_to_end("film2d_inclined.toml", extra, [&](const HostSnapshot& snap,
+                                                                                const SolverSetup& s) {
     const double H = 0.02, g = s.gravity[0], nu = s.nu, us = g * H * H / (2 * nu);
     auto exact = [&](double z) { return g / nu * (H * z - z * z / 2); };
-    double sum2 = 0, top = 0;
-    std::size_t n = 0;
+    double top = 0;
     for (std::size_t i = 0; i < snap.size(); ++i)
       if (snap.code[i] == kFluid) top = std::max(top, double(snap.position[i].z));
-    double us_sim = 0, us_exact = 0;
-    std::size_t nt = 0;
+    double sum2 = 0, us_sim = 0, us_exact = 0;
+    std::size_t n = 0;
     for (std::size_t i = 0; i < snap.size(); ++i) {
       if (snap.code[i] != kFluid) continue;
       const double z = snap.position[i].z, u = snap.velocity_density[i].x;
@@ -52,13 +44,12 @@ FilmResult run_film(const std::vector<std::string>& extra) {
       if (z > top - 0.5 * s.dp) {
         us_sim += u;
         us_exact += exact(z);
-        ++nt;
       }
     }
     res.l2 = std::sqrt(sum2 / double(n)) / us;
     res.surface_ratio = us_sim / us_exact;
     res.top_z = top;
-  }));
+  }, &scene);
   EXPECT_TRUE(r.completed) << r.error;
   EXPECT_EQ(r.particles_out, 0);
   std::printf("Film (%s): L2 error %.4f of the surface speed; top layer at %.2f of its exact speed, z = %.5f m\n",

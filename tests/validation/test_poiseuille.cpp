@@ -25,17 +25,10 @@ struct NewtonianResult {
 };
 
 NewtonianResult run_newtonian(const std::vector<std::string>& extra) {
-  std::vector<std::string> sets = {"output.snapshot_interval=0"};
-  sets.insert(sets.end(), extra.begin(), extra.end());
-  const Scene scene = read_scene(testing::case_path("poiseuille2d_newtonian.toml"), sets);
-  RunOptions opt;
-  opt.out_dir = testing::temp_dir("run");
-  opt.backend = "cpu";
-  opt.quiet = true;
   NewtonianResult res;
-  const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup& s) {
-    if (e.time() < s.t_end - 1e-9) return;
-    const HostSnapshot snap = e.snapshot();
+  Scene scene;
+  const RunResult r = testing::run_case_to_end("poiseuille2d_newtonian.toml", extra, [&](const HostSnapshot& snap,
+                                                                                       const SolverSetup& s) {
     const double b = 0.05, g = s.gravity[0], nu = s.nu;
     double sum2 = 0;
     std::size_t n = 0;
@@ -49,7 +42,7 @@ NewtonianResult run_newtonian(const std::vector<std::string>& extra) {
       ++n;
     }
     res.l2 = std::sqrt(sum2 / double(n)) / res.umax_exact;
-  }));
+  }, &scene);
   EXPECT_TRUE(r.completed) << r.error;
   EXPECT_EQ(r.particles_out, 0);
   std::printf("Poiseuille (Newtonian, %s, dp = b/20): L2 error %.4f of the centreline speed; centreline %.4f m/s "
