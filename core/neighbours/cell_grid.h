@@ -28,6 +28,7 @@ struct GridView {
   const std::uint32_t* cell_start;
   real support2;            // (2h)^2
   int reach;                // cells visited on each side: 1 (cell edge 2h) or 2 (edge h)
+  int cull;                 // 1: skip cells out of reach of the query (for_each_neighbour_direct)
 };
 
 BREACH_HD int clamp_int(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
@@ -126,29 +127,54 @@ BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, 
   const int cz = cell_coord(x.z, g.origin.z, g.inv_cell.z, g.nz);
   const int y_lo = g.ny > 1 ? -g.reach : 0, y_hi = g.ny > 1 ? g.reach : 0;
   const int z_lo = g.nz > 1 ? -g.reach : 0, z_hi = g.nz > 1 ? g.reach : 0;
+  // Cell culling (g.cull): rows of cells, and cells at either end of a row, whose box lies
+  // farther than rc = 1.05 * sqrt(support2) from x are skipped. Their particles sat there
+  // at the sort, so now they are at least rc - (their displacement since the sort) away,
+  // which is beyond the support while that displacement stays below 0.05 of the support
+  // (0.1 h; a step moves a particle by at most about 0.02 CFL h). What is skipped would have
+  // failed the test below, so the calls and their order are those of the whole block.
+  // Distances in metres from x to the faces of its cell, in cell units first.
+  const real rc2 = g.cull ? g.support2 * real(1.1025) : real(0);
+  const real ty = (x.y - g.origin.y) * g.inv_cell.y - real(cy);
+  const real tz = (x.z - g.origin.z) * g.inv_cell.z - real(cz);
   for (int dz = z_lo; dz <= z_hi; ++dz) {
     int z = cz + dz;
     if (z < 0 || z >= g.nz) {
       if (!g.periodic_z) continue;
       z = ((z % g.nz) + g.nz) % g.nz;
     }
+    // Gap between x and the slab of cells dz along z (0 inside it), in metres.
+    const real gz = g.nz > 1 ? fmaxf(real(0), fmaxf(real(dz) - tz, tz - real(dz + 1))) / g.inv_cell.z : real(0);
     for (int dy = y_lo; dy <= y_hi; ++dy) {
       int y = cy + dy;
       if (y < 0 || y >= g.ny) {
         if (!g.periodic_y) continue;
         y = ((y % g.ny) + g.ny) % g.ny;
       }
+      int lo = -g.reach, hi = g.reach;  // offsets along x of the cells to visit
+      if (g.cull) {
+        const real gy = g.ny > 1 ? fmaxf(real(0), fmaxf(real(dy) - ty, ty - real(dy + 1))) / g.inv_cell.y : real(0);
+        const real left = rc2 - gy * gy - gz * gz;
+        if (left < real(0)) continue;  // the whole row is out of reach
+        const real rx = sqrtf(left);
+        const int a = static_cast<int>(floorf((x.x - rx - g.origin.x) * g.inv_cell.x)) - cx;
+        const int b = static_cast<int>(floorf((x.x + rx - g.origin.x) * g.inv_cell.x)) - cx;
+        lo = a > lo ? a : lo;
+        hi = b < hi ? b : hi;
+        if (lo > hi) continue;
+      }
       const int row = (z * g.ny + y) * g.nx;
-      // Non-periodic x: the cells cx-reach..cx+reach are one contiguous range of particles.
+      // Non-periodic x: the cells cx+lo..cx+hi are one contiguous range of particles.
       // Periodic x: visit them one by one with wrapped indices.
-      const int n_ranges = g.periodic_x ? 2 * g.reach + 1 : 1;
+      const int n_ranges = g.periodic_x ? hi - lo + 1 : 1;
       for (int r = 0; r < n_ranges; ++r) {
         int x0, x1;
         if (!g.periodic_x) {
-          x0 = cx - g.reach > 0 ? cx - g.reach : 0;
-          x1 = cx + g.reach < g.nx - 1 ? cx + g.reach : g.nx - 1;
+          x0 = cx + lo > 0 ? cx + lo : 0;
+          x1 = cx + hi < g.nx - 1 ? cx + hi : g.nx - 1;
+          if (x0 > x1) continue;
         } else {
-          x0 = x1 = (((cx + r - g.reach) % g.nx) + g.nx) % g.nx;
+          x0 = x1 = (((cx + lo + r) % g.nx) + g.nx) % g.nx;
         }
         const std::uint32_t begin = cell_start[row + x0];
         const std::uint32_t end = cell_start[row + x1 + 1];

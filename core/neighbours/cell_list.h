@@ -93,6 +93,7 @@ inline GridView make_grid(const DomainSpec& d, double support, int reach = 1) {
   g.n_cells = static_cast<std::uint32_t>(total);
   g.support2 = real(support * support);
   g.reach = reach;
+  g.cull = 1;
   g.cell_start = nullptr;
   return g;
 }
@@ -101,16 +102,20 @@ template <class Exec>
 class CellList {
  public:
   CellList() = default;
-  CellList(const DomainSpec& d, double support, std::size_t n, int reach = Exec::cell_reach, double skin = 0) {
-    reset(d, support, n, reach, skin);
+  CellList(const DomainSpec& d, double support, std::size_t n, int reach = Exec::cell_reach, double skin = 0,
+           bool cull = true) {
+    reset(d, support, n, reach, skin, cull);
   }
 
   // skin > 0: cells of edge >= support (1 + skin) / reach, so that a query of radius
   // support (1 + skin) (a neighbour list's, neighbour_list.h) stays inside the visited cells;
   // the view's support2 stays support^2.
-  void reset(const DomainSpec& d, double support, std::size_t n, int reach = Exec::cell_reach, double skin = 0) {
+  // cull = false: every query visits the whole block of cells (cell_grid.h), for A/B runs.
+  void reset(const DomainSpec& d, double support, std::size_t n, int reach = Exec::cell_reach, double skin = 0,
+             bool cull = true) {
     grid_ = make_grid(d, support * (1 + skin), reach);
     grid_.support2 = real(support * support);
+    grid_.cull = cull ? 1 : 0;
     keys_.resize(n);
     order_.resize(n);
     cell_start_.resize(2 * std::size_t(grid_.n_cells) + 1);

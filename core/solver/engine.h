@@ -135,7 +135,7 @@ class Engine final : public EngineBase {
   Engine(const SolverSetup& s, const ParticleSet& ps) : s_(s), n_(ps.size()) {
     use_list_ = uses_neighbour_list(s_, Exec::neighbour_list_default);
     cells_.reset(s_.domain, s_.support, n_, s_.cell_reach > 0 ? s_.cell_reach : Exec::cell_reach,
-                 grid_skin(s_, use_list_));
+                 grid_skin(s_, use_list_), s_.cell_cull);
     if (use_list_) {
       list_capacity_ = neighbour_list_capacity(s_);
       nl_index_.resize(std::size_t(list_capacity_) * n_);

@@ -84,6 +84,9 @@ struct SolverSetup {
   // Neighbour-grid cells per kernel support (cell edge = 2h / cell_reach); 0 takes the
   // backend's default (2 on both). A tuning knob for `breach bench --cell-reach`.
   int cell_reach = 0;
+  // Queries skip the cells of their block that lie out of reach (cell_grid.h); false visits
+  // the whole block. The same pairs in the same order either way (an A/B knob for benchmarks).
+  bool cell_cull = true;
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
   // add_compensated); false: plain float32 additions.

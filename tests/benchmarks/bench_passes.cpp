@@ -59,10 +59,12 @@ void BM_NeighbourSort(benchmark::State& state) {
 }
 BENCHMARK(BM_NeighbourSort)->Arg(20)->Arg(40)->Arg(60)->Unit(benchmark::kMillisecond);
 
-// Args: particles per edge, cells per support (reach 1: cells of 2h; 2: cells of h).
+// Args: particles per edge, cells per support (reach 1: cells of 2h; 2: cells of h), cell
+// culling (1, the default) or the whole block (0); the same neighbours either way.
 void BM_NeighbourQuery(benchmark::State& state) {
   const int n = int(state.range(0));
   const int reach = int(state.range(1));
+  const bool cull = state.range(2) != 0;
   const double dp = 0.01, h = std::sqrt(3.0) * dp;
   DomainSpec d;
   d.min = {0, 0, 0};
@@ -71,7 +73,7 @@ void BM_NeighbourQuery(benchmark::State& state) {
   Buffer<CpuExec, Real4> pos, tmp;
   pos.upload(host);
   Buffer<CpuExec, int> count(host.size());
-  CellList<CpuExec> cells(d, 2 * h, host.size(), reach);
+  CellList<CpuExec> cells(d, 2 * h, host.size(), reach, 0.0, cull);
   cells.sort(pos.data(), host.size());
   cells.permute(pos, tmp);
   for (auto _ : state) {
@@ -81,7 +83,8 @@ void BM_NeighbourQuery(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * int64_t(host.size()));
   state.counters["neighbours"] = double(count.download()[host.size() / 2]);
 }
-BENCHMARK(BM_NeighbourQuery)->ArgsProduct({{20, 40, 60}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourQuery)->ArgsProduct({{20, 40, 60}, {1, 2}, {1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourQuery)->ArgsProduct({{40, 60}, {1, 2}, {0}})->Unit(benchmark::kMillisecond);
 
 // One full step (sort + interaction passes + update) of the 3D gate dam break, per
 // configuration; the interaction pass dominates. Arg: dp in mm.
@@ -117,6 +120,9 @@ void BM_InteractionPass(benchmark::State& state, std::vector<std::string> sets) 
 }
 BENCHMARK_CAPTURE(BM_InteractionPass, wendland_artificial_fourtakas, std::vector<std::string>{})
     ->Arg(20)->Arg(12)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_InteractionPass, wendland_artificial_fourtakas_nocull,
+                  std::vector<std::string>{"run.cell_cull=off"})
+    ->Arg(12)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_InteractionPass, wendland_artificial_noddt,
                   std::vector<std::string>{"physics.density_diffusion=none"})
     ->Arg(12)->Unit(benchmark::kMillisecond);
