@@ -26,6 +26,7 @@ struct GridView {
   // particles of keys a..b are [cell_start[a], cell_start[b + 1]). A boundary particle only
   // needs the fluid part; a fluid particle visits both.
   const std::uint32_t* cell_start;
+  Vec3 edge;                // cell edge per axis (1 / inv_cell), m
   real support2;            // (2h)^2
   int reach;                // cells visited on each side: 1 (cell edge 2h) or 2 (edge h)
   int cull;                 // 1: skip cells out of reach of the query (for_each_neighbour_direct)
@@ -133,18 +134,24 @@ BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, 
   // which is beyond the support while that displacement stays below 0.05 of the support
   // (0.1 h; a step moves a particle by at most about 0.02 CFL h). What is skipped would have
   // failed the test below, so the calls and their order are those of the whole block.
-  // Distances in metres from x to the faces of its cell, in cell units first.
-  const real rc2 = g.cull ? g.support2 * real(1.1025) : real(0);
+  // t: x's place in its cell along each axis, in cells; gaps to other cells in metres.
+  const real rc2 = g.support2 * real(1.1025);
+  const real tx = (x.x - g.origin.x) * g.inv_cell.x - real(cx);
   const real ty = (x.y - g.origin.y) * g.inv_cell.y - real(cy);
   const real tz = (x.z - g.origin.z) * g.inv_cell.z - real(cz);
+  // Gap along one axis between x (at t in its cell) and the cell k cells away: 0 for k = 0
+  // (and so on a flat axis of one cell), never negative (x outside its clamped cell).
+  auto gap = [](int k, real t, real edge) {
+    const real cells = k > 0 ? real(k) - t : (k < 0 ? t - real(k + 1) : real(0));
+    return cells > real(0) ? cells * edge : real(0);
+  };
   for (int dz = z_lo; dz <= z_hi; ++dz) {
     int z = cz + dz;
     if (z < 0 || z >= g.nz) {
       if (!g.periodic_z) continue;
       z = ((z % g.nz) + g.nz) % g.nz;
     }
-    // Gap between x and the slab of cells dz along z (0 inside it), in metres.
-    const real gz = g.nz > 1 ? fmaxf(real(0), fmaxf(real(dz) - tz, tz - real(dz + 1))) / g.inv_cell.z : real(0);
+    const real gz = g.cull ? gap(dz, tz, g.edge.z) : real(0);
     for (int dy = y_lo; dy <= y_hi; ++dy) {
       int y = cy + dy;
       if (y < 0 || y >= g.ny) {
@@ -153,15 +160,16 @@ BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, 
       }
       int lo = -g.reach, hi = g.reach;  // offsets along x of the cells to visit
       if (g.cull) {
-        const real gy = g.ny > 1 ? fmaxf(real(0), fmaxf(real(dy) - ty, ty - real(dy + 1))) / g.inv_cell.y : real(0);
-        const real left = rc2 - gy * gy - gz * gz;
-        if (left < real(0)) continue;  // the whole row is out of reach
-        const real rx = sqrtf(left);
-        const int a = static_cast<int>(floorf((x.x - rx - g.origin.x) * g.inv_cell.x)) - cx;
-        const int b = static_cast<int>(floorf((x.x + rx - g.origin.x) * g.inv_cell.x)) - cx;
-        lo = a > lo ? a : lo;
-        hi = b < hi ? b : hi;
-        if (lo > hi) continue;
+        const real gy = gap(dy, ty, g.edge.y);
+        const real left = rc2 - gy * gy - gz * gz;  // room left along x, squared
+        if (left < real(0)) continue;               // the whole row is out of reach
+        // Gaps grow away from x's cell, so counting the cells out of reach on each side
+        // gives the ends (no early exit: these branches would not predict).
+        for (int k = 1; k <= g.reach; ++k) {
+          const real el = gap(-k, tx, g.edge.x), er = gap(k, tx, g.edge.x);
+          lo += el * el > left;
+          hi -= er * er > left;
+        }
       }
       const int row = (z * g.ny + y) * g.nx;
       // Non-periodic x: the cells cx+lo..cx+hi are one contiguous range of particles.

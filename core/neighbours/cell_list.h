@@ -83,6 +83,7 @@ inline GridView make_grid(const DomainSpec& d, double support, int reach = 1) {
                              " cells; shrink the domain or coarsen dp");
   g.origin = Vec3{real(d.min[0]), real(d.min[1]), real(d.min[2])};
   g.inv_cell = Vec3{real(1.0 / edge[0]), real(1.0 / edge[1]), real(1.0 / edge[2])};
+  g.edge = Vec3{real(edge[0]), real(edge[1]), real(edge[2])};
   g.nx = n[0];
   g.ny = n[1];
   g.nz = n[2];
@@ -93,7 +94,7 @@ inline GridView make_grid(const DomainSpec& d, double support, int reach = 1) {
   g.n_cells = static_cast<std::uint32_t>(total);
   g.support2 = real(support * support);
   g.reach = reach;
-  g.cull = 1;
+  g.cull = 0;
   g.cell_start = nullptr;
   return g;
 }
@@ -103,16 +104,16 @@ class CellList {
  public:
   CellList() = default;
   CellList(const DomainSpec& d, double support, std::size_t n, int reach = Exec::cell_reach, double skin = 0,
-           bool cull = true) {
+           bool cull = false) {
     reset(d, support, n, reach, skin, cull);
   }
 
   // skin > 0: cells of edge >= support (1 + skin) / reach, so that a query of radius
   // support (1 + skin) (a neighbour list's, neighbour_list.h) stays inside the visited cells;
   // the view's support2 stays support^2.
-  // cull = false: every query visits the whole block of cells (cell_grid.h), for A/B runs.
+  // cull: queries skip the cells of their block out of reach (cell_grid.h; run.cell_cull).
   void reset(const DomainSpec& d, double support, std::size_t n, int reach = Exec::cell_reach, double skin = 0,
-             bool cull = true) {
+             bool cull = false) {
     grid_ = make_grid(d, support * (1 + skin), reach);
     grid_.support2 = real(support * support);
     grid_.cull = cull ? 1 : 0;

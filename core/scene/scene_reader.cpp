@@ -441,7 +441,7 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   static const Choices<const char*> lists{{"auto", "auto"}, {"on", "on"}, {"off", "off"}};
   run.neighbour_list = opt_choice(r, "neighbour_list", lists).value_or("auto");
   static const Choices<const char*> culls{{"on", "on"}, {"off", "off"}};
-  run.cell_cull = opt_choice(r, "cell_cull", culls).value_or("on");
+  run.cell_cull = opt_choice(r, "cell_cull", culls).value_or("off");
   static const Choices<const char*> updates{{"compensated", "compensated"}, {"plain", "plain"}};
   run.position_update = opt_choice(r, "position_update", updates).value_or("compensated");
   run.density_band = opt_number(r, "density_band", Range::positive, "").value_or(run.density_band);

@@ -85,8 +85,9 @@ struct SolverSetup {
   // backend's default (2 on both). A tuning knob for `breach bench --cell-reach`.
   int cell_reach = 0;
   // Queries skip the cells of their block that lie out of reach (cell_grid.h); false visits
-  // the whole block. The same pairs in the same order either way (an A/B knob for benchmarks).
-  bool cell_cull = true;
+  // the whole block. The same pairs in the same order either way. Off by default: on the
+  // CPU it was measured slower (tests/benchmarks/README.md); not yet measured on a GPU.
+  bool cell_cull = false;
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
   // add_compensated); false: plain float32 additions.

@@ -60,7 +60,7 @@ void BM_NeighbourSort(benchmark::State& state) {
 BENCHMARK(BM_NeighbourSort)->Arg(20)->Arg(40)->Arg(60)->Unit(benchmark::kMillisecond);
 
 // Args: particles per edge, cells per support (reach 1: cells of 2h; 2: cells of h), cell
-// culling (1, the default) or the whole block (0); the same neighbours either way.
+// culling (1) or the whole block (0, the default); the same neighbours either way.
 void BM_NeighbourQuery(benchmark::State& state) {
   const int n = int(state.range(0));
   const int reach = int(state.range(1));
@@ -120,8 +120,8 @@ void BM_InteractionPass(benchmark::State& state, std::vector<std::string> sets) 
 }
 BENCHMARK_CAPTURE(BM_InteractionPass, wendland_artificial_fourtakas, std::vector<std::string>{})
     ->Arg(20)->Arg(12)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_InteractionPass, wendland_artificial_fourtakas_nocull,
-                  std::vector<std::string>{"run.cell_cull=off"})
+BENCHMARK_CAPTURE(BM_InteractionPass, wendland_artificial_fourtakas_cull,
+                  std::vector<std::string>{"run.cell_cull=on"})
     ->Arg(12)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_InteractionPass, wendland_artificial_noddt,
                   std::vector<std::string>{"physics.density_diffusion=none"})

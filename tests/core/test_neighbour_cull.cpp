@@ -60,8 +60,8 @@ void culled_walk_is_the_whole_walk(int dim, std::array<bool, 3> periodic, int re
     p.z += real(v[2] * m);
   }
   GridView culled = cells.view(), whole = culled;
-  ASSERT_EQ(culled.cull, 1) << "culling is the default";
-  whole.cull = 0;
+  EXPECT_EQ(whole.cull, 0) << "the whole block is the default";
+  culled.cull = 1;
   std::vector<Vec3> queries;
   for (const auto& p : moved) queries.push_back(xyz(p));
   for (int k = 0; k < 500; ++k)
@@ -97,9 +97,9 @@ void expect_same_run(const std::string& file, std::vector<std::string> sets, int
   sets.push_back("output.snapshot_interval=0");
   const Scene scene = read_scene(testing::case_path(file), sets);
   const ParticleSet ps = build_particles(scene);
-  SolverSetup on = make_setup(scene, ps), off = on;
-  ASSERT_TRUE(on.cell_cull);
-  off.cell_cull = false;
+  SolverSetup off = make_setup(scene, ps), on = off;
+  ASSERT_FALSE(off.cell_cull);
+  on.cell_cull = true;
   auto a = make_engine("cpu", on, ps), b = make_engine("cpu", off, ps);
   for (int k = 0; k < steps; ++k) {
     a->step();
@@ -130,9 +130,9 @@ TEST(NeighbourCull, GhostAndMdbcWallsAreBitwiseTheWholeBlock) {
 TEST(NeighbourCull, PeriodicCarbopolChannelIsBitwiseTheWholeBlock) {
   expect_same_run("poiseuille2d_carbopol.toml", {"run.dp=0.005", "physics.boundary=mdbc"}, 60);
 }
-TEST(NeighbourCull, SceneKeyTurnsItOff) {
-  const Scene scene = read_scene(testing::case_path("hydrostatic2d.toml"), {"run.cell_cull=off"});
-  EXPECT_FALSE(make_setup(scene, build_particles(scene)).cell_cull);
+TEST(NeighbourCull, SceneKeyTurnsItOn) {
+  const Scene scene = read_scene(testing::case_path("hydrostatic2d.toml"), {"run.cell_cull=on"});
+  EXPECT_TRUE(make_setup(scene, build_particles(scene)).cell_cull);
 }
 
 }  // namespace
