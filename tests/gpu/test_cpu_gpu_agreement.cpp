@@ -105,6 +105,11 @@ INSTANTIATE_TEST_SUITE_P(
                                  "physics.noslip_extrapolation=quadratic", "physics.viscous_moments=normalised"},
         // Ghosts whose inviscid terms see the wall velocity (physics.ghost_inviscid_velocity).
         std::vector<std::string>{"physics.boundary=ghost", "physics.ghost_inviscid_velocity=wall"},
+        // Cell culling in the neighbour query (run.cell_cull): on the CPU bitwise the whole
+        // block (NeighbourCull tests), so here the GPU's culled walk against it; with ghost
+        // nodes, whose queries sit at mirrored points, and the list off.
+        std::vector<std::string>{"run.cell_cull=on", "physics.boundary=ghost"},
+        std::vector<std::string>{"run.cell_cull=on", "physics.boundary=mdbc", "physics.viscosity=laminar+sps"},
         // Particle shifting (core/physics/shifting.h) with its free-surface test, Symplectic and
         // Verlet (the corrector's and the leapfrog's update).
         std::vector<std::string>{"physics.shifting=nofixed", "physics.shifting_free_surface=2.75"},
