@@ -134,11 +134,9 @@ BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, 
   // which is beyond the support while that displacement stays below 0.05 of the support
   // (0.1 h; a step moves a particle by at most about 0.02 CFL h). What is skipped would have
   // failed the test below, so the calls and their order are those of the whole block.
-  // t: x's place in its cell along each axis, in cells; gaps to other cells in metres.
-  const real rc2 = g.support2 * real(1.1025);
-  const real tx = (x.x - g.origin.x) * g.inv_cell.x - real(cx);
-  const real ty = (x.y - g.origin.y) * g.inv_cell.y - real(cy);
-  const real tz = (x.z - g.origin.z) * g.inv_cell.z - real(cz);
+  // Everything culling needs is computed inside its branch, per row, so that the default
+  // walk (no culling) holds no extra registers across the loops (GPU kernels run at the
+  // register cap of __launch_bounds__).
   // Gap along one axis between x (at t in its cell) and the cell k cells away: 0 for k = 0
   // (and so on a flat axis of one cell), never negative (x outside its clamped cell).
   auto gap = [](int k, real t, real edge) {
@@ -151,7 +149,6 @@ BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, 
       if (!g.periodic_z) continue;
       z = ((z % g.nz) + g.nz) % g.nz;
     }
-    const real gz = g.cull ? gap(dz, tz, g.edge.z) : real(0);
     for (int dy = y_lo; dy <= y_hi; ++dy) {
       int y = cy + dy;
       if (y < 0 || y >= g.ny) {
@@ -160,7 +157,12 @@ BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, 
       }
       int lo = -g.reach, hi = g.reach;  // offsets along x of the cells to visit
       if (g.cull) {
-        const real gy = gap(dy, ty, g.edge.y);
+        // t: x's place in its cell along each axis, in cells; gaps to other cells in metres.
+        const real rc2 = g.support2 * real(1.1025);
+        const real tx = (x.x - g.origin.x) * g.inv_cell.x - real(cx);
+        const real ty = (x.y - g.origin.y) * g.inv_cell.y - real(cy);
+        const real tz = (x.z - g.origin.z) * g.inv_cell.z - real(cz);
+        const real gy = gap(dy, ty, g.edge.y), gz = gap(dz, tz, g.edge.z);
         const real left = rc2 - gy * gy - gz * gz;  // room left along x, squared
         if (left < real(0)) continue;               // the whole row is out of reach
         // Gaps grow away from x's cell, so counting the cells out of reach on each side
