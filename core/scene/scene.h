@@ -51,7 +51,9 @@ enum class IntegratorKind { verlet, symplectic };
 // stress enters momentum (PHYSICS.md 3.3; cases/README.md "Rheology").
 enum class ShearRateKind { sph, fda };
 enum class ViscousForm { morris, constitutive };
-enum class InitialDensity { hydrostatic, uniform };
+// hydrostatic_compressed: the hydrostatic density, and each fluid column's lattice compressed
+// in z so that a particle's volume m / rho (m = rho0 dp^dim) is its spacing (setup.h).
+enum class InitialDensity { hydrostatic, uniform, hydrostatic_compressed };
 // Particle shifting (PHYSICS.md 6, Lind et al. 2012 / Skillen et al. 2013, DualSPHysics'
 // Shifting 0..3): which particles' concentration gradients count, and who is shifted.
 enum class ShiftingKind { none, nobound, nofixed, full };

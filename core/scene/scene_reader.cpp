@@ -632,7 +632,8 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
       opt_number(p, "viscous_dt_relaxation", Range::positive, "").value_or(ph.viscous_dt_relaxation);
 
   static const Choices<InitialDensity> inits{{"hydrostatic", InitialDensity::hydrostatic},
-                                             {"uniform", InitialDensity::uniform}};
+                                             {"uniform", InitialDensity::uniform},
+                                             {"hydrostatic-compressed", InitialDensity::hydrostatic_compressed}};
   ph.initial_density = opt_choice(p, "initial_density", inits).value_or(ph.initial_density);
 }
 

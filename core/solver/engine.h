@@ -75,6 +75,7 @@ struct InitialDensityPass {
   TaitEos eos;
   real surface_z, rho0_g;  // rho0 |g|
   int hydrostatic;
+  int keep_fluid;  // the fluid's densities came with its positions (compress_hydrostatic)
   BREACH_HD real profile(real z) const {
     if (!hydrostatic || z >= surface_z) return eos.rho0;
     return eos.density(eos.p_back + rho0_g * (surface_z - z));  // gauge + background
@@ -84,7 +85,7 @@ struct InitialDensityPass {
     const code_t c = code_of(p);
     Real4 v = vel_rho[i];
     if (is_fluid(c)) {
-      v.w = profile(p.z);
+      if (!keep_fluid) v.w = profile(p.z);
     } else if (c != kOut) {
       bool touches_fluid = false;
       for_each_neighbour_in(g, NeighbourPart::fluid, pos, xyz(p), [&](int, Vec3, real) { touches_fluid = true; });
@@ -144,8 +145,15 @@ class Engine final : public EngineBase {
     limits_.resize(2 * passes::DtTerms::K);
     std::vector<Real4> pos(n_), vr(n_, Real4{0, 0, 0, real(s.rho0)});
     std::vector<std::uint32_t> id(n_);
+    std::vector<Vec3d> position = ps.position;
+    if (s_.initial_density == InitialDensity::hydrostatic_compressed) {
+      std::vector<double> rho;
+      compress_hydrostatic(s_, ps, position, rho);
+      for (std::size_t i = 0; i < n_; ++i)
+        if (rho[i] > 0) vr[i].w = real(rho[i]);
+    }
     for (std::size_t i = 0; i < n_; ++i) {
-      const auto& x = ps.position[i];
+      const auto& x = position[i];
       pos[i] = Real4{real(x[0]), real(x[1]), real(x[2]), code_as_real(ps.code[i])};
       id[i] = static_cast<std::uint32_t>(i);
     }
@@ -485,7 +493,8 @@ class Engine final : public EngineBase {
                                s_.gravity[2] * s_.gravity[2]);
     Exec::for_each(n_, passes::InitialDensityPass{grid(), pos_.data(), vel_rho_.data(), eos_(),
                                                   real(s_.surface_z), real(s_.rho0 * g),
-                                                  s_.initial_density == InitialDensity::hydrostatic});
+                                                  s_.initial_density != InitialDensity::uniform,
+                                                  s_.initial_density == InitialDensity::hydrostatic_compressed});
   }
 
   StepCoefficients coefficients(double dt) const {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -233,6 +234,38 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
                            std::to_string(3 * s.support) + " m) long; it is " + std::to_string(len) + " m");
   }
   return s;
+}
+
+void compress_hydrostatic(const SolverSetup& s, const ParticleSet& particles, std::vector<Vec3d>& position,
+                          std::vector<double>& fluid_density) {
+  position = particles.position;
+  fluid_density.assign(particles.size(), 0.0);
+  const double g = std::sqrt(s.gravity[0] * s.gravity[0] + s.gravity[1] * s.gravity[1] + s.gravity[2] * s.gravity[2]);
+  const double a = s.rho0 * g / s.b_eos;  // 1/m: p / B per metre of depth
+  const double k = 1 - 1 / s.gamma;
+  // rho0 / rho(s) = (1 + a (surface_z - s))^(-1/gamma); its integral from the cell bottom,
+  // with expm1/log1p so that the small compression keeps its digits.
+  auto lift = [&](double depth) { return a > 0 ? std::expm1(k * std::log1p(a * depth)) / (a * k) : depth; };
+  auto rho_at = [&](double depth) { return s.rho0 * std::pow(1 + a * depth, 1 / s.gamma); };
+  // Columns: fluid nodes with the same (x, y) to a hundredth of dp.
+  std::map<std::pair<long long, long long>, double> bottom;
+  auto key = [&](const Vec3d& x) {
+    return std::make_pair(std::llround(x[0] / s.dp * 100), s.dim == 3 ? std::llround(x[1] / s.dp * 100) : 0LL);
+  };
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.code[i] != kFluid) continue;
+    const auto [it, fresh] = bottom.try_emplace(key(particles.position[i]), particles.position[i][2]);
+    if (!fresh) it->second = std::min(it->second, particles.position[i][2]);
+  }
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.code[i] != kFluid) continue;
+    const double z = particles.position[i][2];
+    const double zb = bottom.at(key(particles.position[i])) - 0.5 * s.dp;
+    const double db = std::max(0.0, s.surface_z - zb), dz = std::max(0.0, s.surface_z - z);
+    // z_b + integral = z - (the integral of 1 - rho0 / rho): exact when nothing compresses
+    position[i][2] = z - ((db - dz) - (lift(db) - lift(dz)));
+    fluid_density[i] = rho_at(dz);
+  }
 }
 
 }  // namespace breach

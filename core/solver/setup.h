@@ -103,6 +103,21 @@ struct SolverSetup {
 
 SolverSetup make_setup(const Scene& scene, const ParticleSet& particles);
 
+// InitialDensity::hydrostatic_compressed: the fluid's initial positions and densities in the
+// Tait fluid's hydrostatic equilibrium. A lattice of spacing dp with m = rho0 dp^dim and the
+// hydrostatic density rho(z) > rho0 is not in SPH equilibrium: each particle's volume m / rho
+// is smaller than the dp^dim its neighbours' spacing gives, so the pressure gradient the force
+// pass needs to carry the weight is steeper than rho g by about 3 (rho - rho0) / rho0 and the
+// bed pressure settles above the column's weight (about +0.4 % of rho0 g H at c0 = 20 sqrt(gH)).
+// Here each vertical column of fluid nodes (same x, y) keeps its lowest node's cell bottom
+// z_b and its nodes' material coordinates s (the lattice heights); a node moves to
+// z = z_b + integral_{z_b}^{s} rho0 / rho(s') ds', rho(s) the Tait density at the pressure
+// rho0 |g| (surface_z - s) (the weight above the node, whatever the compression), and takes
+// that density. The block's height is the fluid's volume at rho0. Fills `position` (all
+// particles; others unchanged) and `fluid_density` (per particle, 0 for non-fluid).
+void compress_hydrostatic(const SolverSetup& s, const ParticleSet& particles, std::vector<Vec3d>& position,
+                          std::vector<double>& fluid_density);
+
 // More than one neighbour walk per force evaluation: the strain-rate pass of a non-Newtonian
 // fluid or the SPS pass, then the force pass (where a list is walked again, not rebuilt).
 inline bool several_neighbour_walks(const SolverSetup& s) {
