@@ -80,8 +80,11 @@ void check_against_brute_force(const Case& c) {
       EXPECT_TRUE(is_fluid(code_of(sorted[j])));
       fluid_found.insert(j);
     });
-    for (int j : expect)
-      if (is_fluid(code_of(sorted[j]))) EXPECT_TRUE(fluid_found.count(j)) << "fluid neighbour " << j << " missed";
+    for (int j : expect) {
+      if (is_fluid(code_of(sorted[j]))) {
+        EXPECT_TRUE(fluid_found.count(j)) << "fluid neighbour " << j << " missed";
+      }
+    }
     // The batched walk of CUDA kernels (cell_grid.h) makes the same calls in the same order,
     // for batches smaller than, about and larger than a neighbourhood.
     for (NeighbourPart part : {NeighbourPart::fluid, NeighbourPart::boundary}) {
