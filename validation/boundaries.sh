@@ -6,7 +6,10 @@
 # threads), skipping runs already complete in RUNS_DIR (default runs/boundaries), then writes
 # validation/boundaries.md with the figures in validation/results/boundaries/. About 45 min
 # on a 2-core machine; with a CUDA build, BACKEND=cuda runs them on the GPU. MODULES="dbc
-# ghost" runs (and reports) a subset.
+# ghost" runs (and reports) a subset. JOBS=N runs N scenes side by side (give each
+# OMP_NUM_THREADS=1 then). The 3D tank against resolution (validation/tank_resolution.sh, about
+# an hour more on 2 cores) runs too unless TANK_RESOLUTION=0; its table joins the report when
+# validation/results/boundaries/tank_resolution.md exists.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${1:-build}/breach
@@ -26,24 +29,36 @@ run() {  # name scene module [--set ...]
   [ "$module" = mdbc_ns ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip)
   # ghost_wall: ghost walls whose inviscid terms see the wall's own velocity (Adami et al. 2012)
   [ "$module" = ghost_wall ] && mod=(--set physics.boundary=ghost --set physics.ghost_inviscid_velocity=wall)
-  "$B" run "cases/$scene.toml" --backend "$BACKEND" --out "$R/$name" "${mod[@]}" "$@" 2>&1 | tail -n 2
+  rm -f "$R/$name.failed"
+  "$B" run "cases/$scene.toml" --backend "$BACKEND" --out "$R/$name" "${mod[@]}" "$@" > "$R/$name.log" 2>&1 \
+    || { echo "== $name FAILED (log: $R/$name.log)"; touch "$R/$name.failed"; }
+  tail -n 2 "$R/$name.log"
+}
+JOBS=${JOBS:-1}
+launch() {  # run, or with JOBS > 1 in the background once fewer than JOBS are running
+  if [ "$JOBS" -le 1 ]; then run "$@"; return; fi
+  while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
+  run "$@" &
 }
 MODULES=${MODULES:-dbc mdbc mdbc_ns mdbc_nsv ghost}
 for m in $MODULES; do
-  run hydro_$m hydrostatic2d $m --set output.snapshot_interval=0.5
-  run hydro3d_$m hydrostatic3d $m --set output.snapshot_interval=0.5
-  run gate_$m gate2d_viscous $m --set output.snapshot_interval=0.005
-  run gatew_$m gate2d_water $m --set run.t_end=0.3 --set output.snapshot_interval=0.005
-  run gatec_$m gate2d_carbopol $m --set output.snapshot_interval=0.005
-  run slump_$m slump2d_viscous $m
-  run poiseuille_$m poiseuille2d_newtonian $m --set output.snapshot_interval=1.5
+  launch hydro_$m hydrostatic2d $m --set output.snapshot_interval=0.5
+  launch hydro3d_$m hydrostatic3d $m --set output.snapshot_interval=0.5
+  launch gate_$m gate2d_viscous $m --set output.snapshot_interval=0.005
+  launch gatew_$m gate2d_water $m --set run.t_end=0.3 --set output.snapshot_interval=0.005
+  launch gatec_$m gate2d_carbopol $m --set output.snapshot_interval=0.005
+  launch slump_$m slump2d_viscous $m
+  launch poiseuille_$m poiseuille2d_newtonian $m --set output.snapshot_interval=1.5
 done
 # The 15.4 Pa s gate with a plate of 3 dp (12 mm) instead of 20 mm, DBC and mDBC: the plate's
 # thickness is the length of the slot the fluid must cross (DualSPHysics' gate: 3 layers)
 for m in dbc mdbc; do
-  case " $MODULES " in *" $m "*) run gate12_$m gate2d_viscous $m --set 'wall.1.max=[0.312,0.0,0.30]' \
+  case " $MODULES " in *" $m "*) launch gate12_$m gate2d_viscous $m --set 'wall.1.max=[0.312,0.0,0.30]' \
     --set output.snapshot_interval=0.005 ;; esac
 done
+wait
+if ls "$R"/*.failed > /dev/null 2>&1; then echo "runs failed: $(ls "$R"/*.failed)"; exit 1; fi
+[ "${TANK_RESOLUTION:-1}" = 1 ] && bash validation/tank_resolution.sh "${1:-build}"
 args() { for m in $MODULES; do printf '%s ' "$m=$R/$1_$m"; done; }
 label() { case $1 in dbc) echo DBC ;; mdbc) echo mDBC ;; mdbc_ns) echo mDBC-ns ;; mdbc_nsv) echo mDBC-nsv ;; ghost_wall) echo ghost-wall ;; *) echo "$1" ;; esac; }
 ${PYTHON:-python3} validation/scripts/boundary_report.py --out "$OUT" --gate $(args gate) \
@@ -66,6 +81,18 @@ ${PYTHON:-python3} validation/scripts/poiseuille_report.py --out "$OUT" \
   echo
   cat "$OUT/boundaries_table.md"
   echo
+  if [ -f "$OUT/tank_resolution.md" ]; then
+    echo "## The 3D tank against resolution"
+    echo
+    echo "The tank above at dp = 10 and 5 mm (\`bash validation/tank_resolution.sh\`; footprint 15 x 15 dp,"
+    echo "to t = 0.5 s, the same definitions; the wall's error is its first layer under the bed and the"
+    echo "side wall's first layer). Issue 6 asks of mDBC and ghost walls <= 1 % and a gap <= 0.6 dp."
+    echo "Both tank scenes start from the Tait fluid's hydrostatic equilibrium (physics.initial_density ="
+    echo "\"hydrostatic-compressed\"; cases/README.md)."
+    echo
+    cat "$OUT/tank_resolution.md"
+    echo
+  fi
   echo "## The gate rising at 0.17 m/s, per fluid and module"
   echo
   echo "The question the study asked (PHYSICS.md 11): does the gate's boundary hold the fluid back?"

@@ -278,12 +278,13 @@ def hydro(run):
 
     horiz = [0, 1] if dim == 3 else [0]
     low = (p[:, 2] < p[:, 2].min() + 0.5 * dp) & away(p, horiz)
-    err = np.abs(pr[low] - 1000 * 9.81 * (H - p[low, 2])).max() / rgH
+    e_low = (pr[low] - 1000 * 9.81 * (H - p[low, 2])) / rgH
+    err = np.abs(e_low).max()
     w = s["code"] == 1
     pw, prw = s["position"][w], s["pressure"][w]
     first = (pw[:, 2] < 0) & (pw[:, 2] > -dp) & away(pw, horiz)
     werr = np.abs(prw[first] - 1000 * 9.81 * (H - pw[first, 2])).max() / rgH
-    out = dict(gap_dp=float(p[low, 2].mean() / dp), p_err=float(err), wall_err=float(werr))
+    out = dict(gap_dp=float(p[low, 2].mean() / dp), p_err=float(err), p_mean=float(e_low.mean()), wall_err=float(werr))
     # The side wall at x = 0: its first layer behind the surface, from 2h above the bed to 2h
     # below the free surface (and 2h from the other walls in 3D); the fluid's gap to it.
     side = (pw[:, 0] < 0) & (pw[:, 0] > -dp) & (pw[:, 2] > 2 * h) & (pw[:, 2] < H - 2 * h)
