@@ -134,14 +134,15 @@ void expect_at_rest(const Result& r, double tank_x) {
 TEST(Hydrostatic, Tank2DWithDbc) { expect_at_rest(run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0), 1.0); }
 // mDBC (issue 6; its default no-slip-wall mode): the same tank; the lowest fluid layer rests
 // at the wall surface's half-spacing (gap <= 0.6 dp) and the bed pressure follows
-// rho g (H - z). Measured (dp 0.02 m, 2 s): gap 0.50 dp, bed-row pressure within 1.65 % of
-// rho g H (classic no-slip 1.8 %; DBC: 0.50 dp, 2.3 %: with walls initialised to the
-// hydrostatic profile DBC shows no gap here either).
+// rho g (H - z). Measured (dp 0.02 m, 2 s, the compressed start of the scene): gap 0.50 dp,
+// bed-row pressure within 0.93 % of rho g H, first wall layer 1.01 % (from the lattice start,
+// physics.initial_density = "hydrostatic": 1.30 % and 1.38 %; DBC: 0.50 dp, 0.91 %: with
+// walls initialised to the hydrostatic profile DBC shows no gap here either).
 TEST(Hydrostatic, Tank2DWithMdbc) {
   const Result r = run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0, {"physics.boundary=mdbc"});
   expect_at_rest(r, 1.0);
   EXPECT_LE(r.gap_dp, 0.6);
-  EXPECT_LT(r.bed_pressure_error, 0.025);
+  EXPECT_LT(r.bed_pressure_error, 0.0125);
   EXPECT_EQ(r.wall_contacts, 0) << "the wall pressure holds a tank at rest off the wall: the clamp must not act";
 }
 // DBC in 3D at dp 0.025 m (the module tests below use 0.02 m; DBC's at-rest checks hold at
@@ -152,7 +153,8 @@ TEST(Hydrostatic, Tank3DWithDbc) {
 // The 3D tank of issue 6 (dp 0.02 m, 1 s, h = sqrt(3) dp: the kernel's gradient moment is
 // 0.9975 here, so the fluid's own discretisation error is small, unlike the 2D tank below).
 // Errors against rho g (H - z) with H the still-water height (the column's weight over the
-// bed). Ghosts: measured gap 0.51 dp, bed row within 0.85 %, first wall layer 0.95 %.
+// bed). Ghosts: measured gap 0.50 dp, bed row within 0.84 %, first wall layer 0.84 % (the
+// lattice start: 0.85 % and 0.95 %).
 TEST(Hydrostatic, Tank3DWithGhostWithinOnePercent) {
   const Result r = run_tank("hydrostatic3d.toml", 0.15, 0.15, 0.3, {"physics.boundary=ghost"});
   expect_at_rest(r, 0.3);
@@ -166,9 +168,10 @@ TEST(Hydrostatic, Tank3DWithGhostWithinOnePercent) {
 // no-slip) lets the fluid creep into the tank's vertical edges and the bed pressure drift 5 %
 // low by 1 s, the default no-slip-wall 2.4 % (validation/boundaries.md); this mode nearly
 // holds the tank at rest. The 1 % target of issue 6
-// is NOT MET: measured gap 0.50 dp, bed row within 1.23 %, first wall layer 1.37 % (plain
-// no-slip: 0.47 dp, 4.6 %, 5.9 %; ghosts 0.85 %, 0.95 %). The test guards the measured level
-// (1.6 %) and prints the target's state.
+// is NOT MET at this dp: measured gap 0.50 dp, bed row within 1.16 %, first wall layer 1.31 %
+// (the lattice start: 1.23 %, 1.37 %; plain no-slip: 0.47 dp, 4.6 %, 5.9 %; ghosts 0.84 %,
+// 0.84 %); at dp 10 and 5 mm: validation/boundaries.md, "The 3D tank against resolution". The
+// test guards the measured level (1.45 %) and prints the target's state.
 TEST(Hydrostatic, Tank3DWithMdbcNoSlipViscousReported) {
   const Result r = run_tank("hydrostatic3d.toml", 0.15, 0.15, 0.3,
                             {"physics.boundary=mdbc", "physics.mdbc_slip=no-slip-viscous"});
@@ -187,34 +190,29 @@ TEST(Hydrostatic, Tank3DWithMdbcNoSlipViscousReported) {
   std::printf("mDBC no-slip-viscous tank 3D: bed row %.4f, first wall layer %.4f (issue 6 target 0.01: %s)\n",
               r.bed_pressure_error, r.wall_pressure_error,
               r.bed_pressure_error <= 0.01 && r.wall_pressure_error <= 0.01 ? "met" : "not met");
-  EXPECT_LE(r.bed_pressure_error, 0.016);
-  EXPECT_LE(r.wall_pressure_error, 0.016);
+  EXPECT_LE(r.bed_pressure_error, 0.0145);
+  EXPECT_LE(r.wall_pressure_error, 0.0145);
 }
 // Marrone ghosts (issue 6): the wall particles carry the fluid's pressure continued across the
 // wall by rho g (z_node - z_b), with no repulsion: the lowest fluid layer rests at the wall
 // surface's half-spacing (one run, one test: ctest starts each test in its own process).
 //
-// The 1 % target of issue 6 for the bed row's and the first wall layer's pressure against
-// rho g (H - z) is NOT MET in 2D: measured (dp 0.02 m, 2 s, CPU) 1.40 % and 1.38 %, with the
-// fluid's interior profile (2h above the bed to 2h below the surface, no wall in the support)
-// off by 1.16 % as well: the error is the fluid's, not the wall's. On this lattice
-// (h = sqrt(2) dp) the Wendland kernel's gradient moment sum_j V_j z_j dW/dz is 0.9922 instead
-// of 1, so the fluid holds its weight only with a pressure gradient about 0.8 % steeper than
-// rho0 g, plus the weak compression (rho up to 1.0025 rho0 at the bed); the bed row is off by
-// 1.14 to 1.40 % all along the bed, not only by the side walls. With physics.hdp = 1.5 (moment
-// 0.9974) the bed row averages 0.73 %, but still sloshes at 2 s (0.03 to 1.43 %).
-// The test guards the measured level (1.6 %) so that a regression shows; the 1 % target stays
-// open in issue 6 and is printed here (the 3D tank above meets it).
+// Issue 6's 1 % for the bed row's and the first wall layer's pressure against rho g (H - z):
+// measured (dp 0.02 m, 2 s, CPU) 0.89 % and 0.89 %, interior profile 0.69 %. From the lattice
+// start (physics.initial_density = "hydrostatic") they were 1.40 %, 1.38 % and 1.16 %: the
+// error was the fluid's, not the wall's. A lattice of spacing dp with the hydrostatic density
+// gives each particle a volume m / rho smaller than its spacing, and the force pass then needs
+// a pressure gradient steeper than rho g by about 3 (rho - rho0) / rho0 to carry the weight
+// (+0.37 % of rho g H at the bed here, measured -0.5 %). What is left is the lattice's kernel
+// gradient moment (0.9922 at h = sqrt(2) dp; with physics.hdp = 1.5, 0.9974) and the free
+// surface's truncated kernel.
 TEST(Hydrostatic, Tank2DWithGhost) {
   const Result r = run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0, {"physics.boundary=ghost"});
   expect_at_rest(r, 1.0);
   EXPECT_LE(r.gap_dp, 0.6);
   EXPECT_EQ(r.wall_contacts, 0);
-  std::printf("ghost tank 2D: bed row pressure error %.4f, first wall layer %.4f (issue 6 target 0.01: %s)\n",
-              r.bed_pressure_error, r.wall_pressure_error,
-              r.bed_pressure_error <= 0.01 && r.wall_pressure_error <= 0.01 ? "met" : "not met");
-  EXPECT_LE(r.bed_pressure_error, 0.016);
-  EXPECT_LE(r.wall_pressure_error, 0.016);
+  EXPECT_LE(r.bed_pressure_error, 0.01);
+  EXPECT_LE(r.wall_pressure_error, 0.01);
 }
 
 }  // namespace
