@@ -17,20 +17,15 @@ R=${2:-runs/boundaries}
 BACKEND=${BACKEND:-cpu}
 OUT=validation/results/boundaries
 mkdir -p "$R" "$OUT"
+source validation/module_sets.sh
 run() {  # name scene module [--set ...]
   local name=$1 scene=$2 module=$3; shift 3
   if [ -f "$R/$name/summary.json" ] && ${PYTHON:-python3} -c "import json,sys; sys.exit(0 if json.load(open('$R/$name/summary.json'))['completed'] else 1)"; then
     echo "== $name: done already"; return; fi
   echo "== $name"
-  local mod=(--set physics.boundary="$module")
-  # mdbc_nsv: mDBC with free-slip velocities in the inviscid terms, no-slip in the viscous ones
-  [ "$module" = mdbc_nsv ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip-viscous)
-  # mdbc_ns: mDBC's classic no-slip, 2 v_wall - v_g in every term (DualSPHysics' NN code)
-  [ "$module" = mdbc_ns ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip)
-  # ghost_wall: ghost walls whose inviscid terms see the wall's own velocity (Adami et al. 2012)
-  [ "$module" = ghost_wall ] && mod=(--set physics.boundary=ghost --set physics.ghost_inviscid_velocity=wall)
+  module_sets "$module"  # validation/module_sets.sh: the names and what they set
   rm -f "$R/$name.failed"
-  "$B" run "cases/$scene.toml" --backend "$BACKEND" --out "$R/$name" "${mod[@]}" "$@" > "$R/$name.log" 2>&1 \
+  "$B" run "cases/$scene.toml" --backend "$BACKEND" --out "$R/$name" "${MODULE_SETS[@]}" "$@" > "$R/$name.log" 2>&1 \
     || { echo "== $name FAILED (log: $R/$name.log)"; touch "$R/$name.failed"; }
   tail -n 2 "$R/$name.log"
 }

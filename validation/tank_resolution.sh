@@ -30,15 +30,12 @@ one() {  # module dp_mm
     echo "== $m $mm mm: done already"; return; fi
   local dp half
   dp=$(${PYTHON:-python3} -c "print($mm/1000)"); half=$(${PYTHON:-python3} -c "print(15*$mm/1000)")
-  local mod=(--set physics.boundary="$m")   # the module names of validation/boundaries.sh
-  [ "$m" = mdbc_nsv ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip-viscous)
-  [ "$m" = mdbc_ns ] && mod=(--set physics.boundary=mdbc --set physics.mdbc_slip=no-slip)
-  [ "$m" = ghost_wall ] && mod=(--set physics.boundary=ghost --set physics.ghost_inviscid_velocity=wall)
+  source validation/module_sets.sh && module_sets "$m"
   echo "== $m $mm mm"
   rm -rf "$name"
   OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} "$B" run cases/hydrostatic3d.toml --backend "$BACKEND" --out "$name" \
     --set run.dp="$dp" --set "wall.0.max=[$half,$half,0.3]" --set "fluid.0.max=[$half,$half,0.2]" \
-    --set run.t_end=0.5 --set output.snapshot_interval=0.125 "${mod[@]}" > "$name.log" 2>&1 \
+    --set run.t_end=0.5 --set output.snapshot_interval=0.125 "${MODULE_SETS[@]}" > "$name.log" 2>&1 \
     || { echo "== $m $mm mm FAILED (log: $name.log)"; tail -n 5 "$name.log"; return 1; }
 }
 export -f one; export B R BACKEND PYTHON
