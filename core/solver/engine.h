@@ -145,15 +145,18 @@ class Engine final : public EngineBase {
     limits_.resize(2 * passes::DtTerms::K);
     std::vector<Real4> pos(n_), vr(n_, Real4{0, 0, 0, real(s.rho0)});
     std::vector<std::uint32_t> id(n_);
-    std::vector<Vec3d> position = ps.position;
+    // The scene's positions, or (hydrostatic-compressed start) a compressed copy of them.
+    std::vector<Vec3d> compressed;
+    const std::vector<Vec3d>* position = &ps.position;
     if (s_.initial_density == InitialDensity::hydrostatic_compressed) {
       std::vector<double> rho;
-      compress_hydrostatic(s_, ps, position, rho);
+      compress_hydrostatic(s_, ps, compressed, rho);
+      position = &compressed;
       for (std::size_t i = 0; i < n_; ++i)
         if (rho[i] > 0) vr[i].w = real(rho[i]);
     }
     for (std::size_t i = 0; i < n_; ++i) {
-      const auto& x = position[i];
+      const auto& x = (*position)[i];
       pos[i] = Real4{real(x[0]), real(x[1]), real(x[2]), code_as_real(ps.code[i])};
       id[i] = static_cast<std::uint32_t>(i);
     }
