@@ -209,9 +209,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   bench->add_option("--only", *only, "Comma-separated benchmark names ('scaling' for the whole series)");
   bench->add_option("--csv", *csv, "CSV file for the table");
   bench->add_option("--cell-reach", *cell_reach,
-                    "Neighbour-grid cells per kernel support (0: the backend's default; cpu 2, cuda 1)")
+                    "Neighbour-grid cells per kernel support (0: the backend's default, 2 on both)")
       ->check(CLI::Range(0, 3));
-  bench->add_option("--neighbour-list", *nlist, "auto (the backend's default: off) | on | off")
+  bench->add_option("--neighbour-list", *nlist,
+                    "auto (the backend's rule, cases/README.md run.neighbour_list) | on | off")
       ->check(CLI::IsMember({"auto", "on", "off"}));
   bench->add_option("--set", *sets, "key=value applied to every chosen benchmark's scene (after its own)");
   bench->add_flag("--list", *list, "List the benchmarks and their scenes");
