@@ -162,6 +162,10 @@ INSTANTIATE_TEST_SUITE_P(
         LawCase{"rheology = \"bingham\"\ntau_y = 20.0\nmu_p = 5.0\neta_max = 500.0", {}},
         LawCase{"rheology = \"power-law\"\nK = 2.0\nn = 0.6\neta_max = 200.0", {"physics.shear_rate=fda"}},
         LawCase{"rheology = \"newtonian\"\nviscosity = 15.4", {}},
+        // The Poiseuille channel's options behind DBC walls (issue 3's b/40 runs): normalised
+        // kernel moments and the distance-weighted wall mirror, which reads the wall normals.
+        LawCase{"rheology = \"herschel-bulkley\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\neta_max = 1000.0",
+                {"physics.viscous_moments=normalised", "physics.wall_mirror=distance"}},
         // The non-Newtonian law behind each boundary module (DBC above): mDBC, and ghost walls.
         LawCase{"rheology = \"herschel-bulkley\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\neta_max = 1000.0",
                 {"physics.boundary=mdbc", "physics.viscous_moments=normalised"}},
