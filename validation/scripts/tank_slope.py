@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""The pressure gradient of a 2D hydrostatic tank at rest against rho0 g, split into its parts.
+
+    python3 tank_slope.py RUN_DIR[:LABEL] ...
+
+Each RUN_DIR is a `breach run` of cases/hydrostatic2d.toml (or a --set variant: other walls, a
+lid, hdp, coefsound). For the last snapshot it fits p = a + s z by least squares to the fluid
+particles of the centre strip (0.3 < x/L < 0.7) from 2h above the bed to 2h below the
+still-water height H, and prints the slope's excess over rho0 g, -s / (rho0 g) - 1, beside
+two predictions that share no code with Breach:
+  - the lattice's kernel gradient moment M = -(1/dim) sum_j V_j r_ij . grad W_ij (Wendland C2,
+    a square lattice of spacing dp, V_j = dp^dim): a linear pressure field comes out of the
+    symmetric pressure term as M grad p, so at rest the particles' pressures must rise with
+    depth 1/M times faster than rho0 g to carry the weight: excess 1/M - 1;
+  - the fluid's own compressibility: a Tait fluid at rest has dp/dz = -rho(z) g, so the mean
+    of (rho - rho0)/rho0 over the fitted strip, about g (H - z_mid) / c0^2.
+It also prints the mean offset of the lowest fluid row's pressure from rho0 g (H - z), in % of
+rho0 g H (the figure the boundary report calls the bed row's mean).
+Needs numpy, h5py and tomllib (Python >= 3.11).
+"""
+import argparse
+import glob
+import math
+import sys
+
+import h5py
+import numpy as np
+
+try:
+    import tomllib
+except ImportError:  # Python < 3.11
+    import tomli as tomllib
+
+
+def wendland_moment(dim, h_over_dp):
+    """-(1/dim) sum_j V_j r_ij . grad W_ij on a square lattice (units of dp)."""
+    h = h_over_dp
+    n = int(math.ceil(2 * h)) + 1
+    ax = np.arange(-n, n + 1, dtype=float)
+    grids = np.meshgrid(*([ax] * dim), indexing="ij")
+    r = np.sqrt(sum(g * g for g in grids)).ravel()
+    alpha = 7 / (4 * math.pi * h**2) if dim == 2 else 21 / (16 * math.pi * h**3)
+    q = r / h
+    m = (q > 0) & (q < 2)
+    dwdr = alpha * (-5 * q[m]) * (1 - q[m] / 2) ** 3 / h  # W = alpha (1 - q/2)^4 (2q + 1)
+    return -np.sum(r[m] * dwdr) / dim
+
+
+def analyse(run, label):
+    with open(run + "/scene.toml", "rb") as f:
+        sc = tomllib.load(f)
+    ph, rn = sc.get("physics", {}), sc["run"]
+    dim = sc["domain"]["dim"]
+    if dim != 2:
+        sys.exit(f"{run}: a 2D tank is expected (dim = {dim})")
+    if ph.get("kernel", "wendland") != "wendland":
+        sys.exit(f"{run}: the moment is computed for the Wendland kernel only")
+    dp = rn["dp"]
+    hdp = ph["hdp"] if "hdp" in ph else ph.get("coefh", 1.0) * math.sqrt(dim)
+    h = hdp * dp
+    g = abs(ph.get("gravity", [0, 0, -9.81])[2])
+    fluid_block = sc["fluid"][0]
+    H = fluid_block["max"][2] - fluid_block["min"][2]
+    z0 = fluid_block["min"][2]
+    L = fluid_block["max"][0] - fluid_block["min"][0]
+    x0 = fluid_block["min"][0]
+    rho0 = sc["material"][0]["density"] if "material" in sc else 1000.0
+    c0 = ph.get("coefsound", 20.0) * math.sqrt(g * H)
+    if "speed_of_sound" in ph:
+        c0 = ph["speed_of_sound"]
+    snaps = sorted(glob.glob(run + "/snapshots/snap_*.h5"))
+    if not snaps:
+        sys.exit(f"{run}: no snapshots")
+    with h5py.File(snaps[-1]) as f:
+        code, pos, p = f["code"][:], f["position"][:], f["pressure"][:]
+        t = float(f.attrs.get("time", float("nan")))
+    fluid = code == 0
+    x, z = pos[:, 0] - x0, pos[:, 2] - z0
+    strip = fluid & (x > 0.3 * L) & (x < 0.7 * L) & (z > 2 * h) & (z < H - 2 * h)
+    s, a = np.polyfit(z[strip], p[strip], 1)
+    excess = -s / (rho0 * g) - 1
+    moment = wendland_moment(dim, hdp)
+    compress = np.mean(g * (H - z[strip]) / c0**2)
+    zmin = z[fluid].min()
+    bed = fluid & (z < zmin + 0.5 * dp) & (x > 2 * h) & (x < L - 2 * h)
+    bed_off = np.mean(p[bed] - rho0 * g * (H - z[bed])) / (rho0 * g * H)
+    print(f"{label}: t = {t:.2f} s, h = {hdp:.3f} dp, c0 = {c0:.1f} m/s: interior slope excess {100 * excess:+.3f} %; "
+          f"lattice moment M = {moment:.5f} gives {100 * (1 / moment - 1):+.3f} %, compressibility "
+          f"{100 * compress:+.3f} %, sum {100 * (1 / moment - 1 + compress):+.3f} %; bed row mean "
+          f"{100 * bed_off:+.3f} % of rho0 g H")
+    return dict(label=label, excess=excess, moment=moment, compress=compress, bed=bed_off)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+")
+    args = ap.parse_args()
+    for r in args.runs:
+        run, _, label = r.partition(":")
+        analyse(run.rstrip("/"), label or run.rstrip("/").split("/")[-1])
+
+
+if __name__ == "__main__":
+    main()
