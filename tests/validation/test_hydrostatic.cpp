@@ -203,9 +203,10 @@ TEST(Hydrostatic, Tank3DWithMdbcNoSlipViscousReported) {
 // error was the fluid's, not the wall's. A lattice of spacing dp with the hydrostatic density
 // gives each particle a volume m / rho smaller than its spacing, and the force pass then needs
 // a pressure gradient steeper than rho g by about 3 (rho - rho0) / rho0 to carry the weight
-// (+0.37 % of rho g H at the bed here, measured -0.5 %). What is left is the lattice's kernel
-// gradient moment (0.9922 at h = sqrt(2) dp; with physics.hdp = 1.5, 0.9974) and the free
-// surface's truncated kernel.
+// (+0.37 % of rho g H at the bed here, measured -0.5 %). What is left is the fluid's: the
+// lattice's kernel gradient moment (0.9922 at h = sqrt(2) dp, a gradient 0.78 % steep) and its
+// compressibility (+0.125 %); a closed box without a free surface has the same gradient
+// (validation/results/cpu-2026-12-21/tank_gradient_moment.md).
 TEST(Hydrostatic, Tank2DWithGhost) {
   const Result r = run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0, {"physics.boundary=ghost"});
   expect_at_rest(r, 1.0);
