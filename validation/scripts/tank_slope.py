@@ -15,7 +15,10 @@ two predictions that share no code with Breach:
   - the fluid's own compressibility: a Tait fluid at rest has dp/dz = -rho(z) g, so the mean
     of (rho - rho0)/rho0 over the fitted strip, about g (H - z_mid) / c0^2.
 It also prints the mean offset of the lowest fluid row's pressure from rho0 g (H - z), in % of
-rho0 g H (the figure the boundary report calls the bed row's mean).
+rho0 g H (the figure the boundary report calls the bed row's mean), and the level at which the
+fitted line reaches p = 0, in dp above H, beside the upper edge of the top row of particles (top
+row's centre + dp/2): the level the free surface (or a lid) sets, which with the slope makes
+the bed row's offset.
 Needs numpy, h5py and tomllib (Python >= 3.11).
 """
 import argparse
@@ -89,11 +92,22 @@ def analyse(run, label):
     zmin = z[fluid].min()
     bed = fluid & (z < zmin + 0.5 * dp) & away
     bed_off = np.mean(p[bed] - rho0 * g * (H - z[bed])) / (rho0 * g * H)
+    level = (-a / s - H) / dp  # where the fitted line reaches p = 0, above the block's top, in dp
+    top = (z[fluid & inner].max() + 0.5 * dp - H) / dp  # the top row's upper edge, in dp
+    # The bed row's offset, split exactly: the interior slope's share, the level's share and the
+    # bed row's own departure from the interior line (what the wall adds).
+    zb = np.mean(z[bed])
+    part_slope = excess * (H - zb) / H
+    part_level = (1 + excess) * level * dp / H
+    part_wall = np.mean(p[bed] - (a + s * z[bed])) / (rho0 * g * H)
     print(f"{label}: t = {t:.2f} s, h = {hdp:.3f} dp, c0 = {c0:.1f} m/s: interior slope excess {100 * excess:+.3f} %; "
           f"lattice moment M = {moment:.5f} gives {100 * (1 / moment - 1):+.3f} %, compressibility "
           f"{100 * compress:+.3f} %, sum {100 * (1 / moment - 1 + compress):+.3f} %; bed row mean "
-          f"{100 * bed_off:+.3f} % of rho0 g H")
-    return dict(label=label, excess=excess, moment=moment, compress=compress, bed=bed_off)
+          f"{100 * bed_off:+.3f} % of rho0 g H; the fit reaches p = 0 at H {level:+.3f} dp (top row's upper "
+          f"edge at H {top:+.3f} dp); bed row = slope {100 * part_slope:+.3f} + level {100 * part_level:+.3f} "
+          f"+ wall {100 * part_wall:+.3f} %")
+    return dict(label=label, excess=excess, moment=moment, compress=compress, bed=bed_off, level=level, top=top,
+                part_slope=part_slope, part_level=part_level, part_wall=part_wall)
 
 
 def main():
