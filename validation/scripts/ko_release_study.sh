@@ -13,8 +13,8 @@
 #
 # Usage: bash validation/scripts/ko_release_study.sh [BUILD_DIR] [RUN_DIR] [OUT_DIR]
 #   (defaults build, runs/ko_release, validation/results/cpu-2026-12-21/ko_release);
-#   runs that already have a summary.json are kept. FINE=1 adds the instant release and the
-#   gate at 3 and 6 m/s at dp = 0.01 m (DualSPHysics' own dp; about 5 min each on 2 threads).
+#   runs that already have a summary.json are kept. FINE=1 adds the instant release (DBC and
+#   mDBC) and the gate at 3 and 6 m/s at dp = 0.01 m (DualSPHysics' own dp; about 5 min each on 2 threads).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
@@ -46,6 +46,8 @@ done
 if [ "${FINE:-0}" = 1 ]; then
   run instant_dbc_dp10 cases/dambreak2d_koshizuka.toml --set run.dp=0.01
   labels+=("$runs/instant_dbc_dp10:instant release, dbc, dp 0.01 m")
+  run instant_mdbc_dp10 cases/dambreak2d_koshizuka.toml --set run.dp=0.01 --set physics.boundary=mdbc
+  labels+=("$runs/instant_mdbc_dp10:instant release, mdbc, dp 0.01 m")
   for v in 3 6; do
     gate gate_${v}_dbc_dp10 $v --set run.dp=0.01
     labels+=("$runs/gate_${v}_dbc_dp10:gate at $v m/s, dbc, dp 0.01 m")
