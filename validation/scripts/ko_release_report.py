@@ -4,7 +4,8 @@
     python3 ko_release_report.py --out DIR RUN_DIR[:LABEL] ...
 
 Each RUN_DIR is a `breach run` of cases/dambreak2d_koshizuka.toml or
-cases/dambreak2d_koshizuka_gate.toml (probes/front.csv). For each run it prints and writes
+cases/dambreak2d_koshizuka_gate.toml (probes/front.csv, or probes/NAME.csv with --probe NAME:
+another front probe, such as a line at another height). For each run it prints and writes
 (DIR/ko_release.csv) the mean and largest relative error of the front, linearly interpolated in
 time, at the measured times of
   - validation/data/KoshizukaOka1996_front_L1m_via_DualSPHysics.csv (15 points, the issue's
@@ -49,6 +50,7 @@ def errors(t_run, x_run, t_ref, x_ref):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", required=True)
+    ap.add_argument("--probe", default="front", help="the front probe to read (default: front)")
     ap.add_argument("runs", nargs="+", help="RUN_DIR[:LABEL]")
     a = ap.parse_args()
     dsph = read_series(os.path.join(DATA, "KoshizukaOka1996_front_L1m_via_DualSPHysics.csv"))
@@ -67,7 +69,7 @@ def main():
     for spec in a.runs:
         path, _, label = spec.partition(":")
         label = label or os.path.basename(path.rstrip("/"))
-        front = read_series(os.path.join(path, "probes", "front.csv"))
+        front = read_series(os.path.join(path, "probes", a.probe + ".csv"))
         e_d = errors(front[:, 0], front[:, 1], dsph[:, 0], dsph[:, 1])
         e_p = errors(front[:, 0], front[:, 1], t_py, x_py)
         rows.append([label, 100 * np.mean(abs(e_d)), 100 * np.max(abs(e_d)),
