@@ -59,6 +59,11 @@ def summary(s):
         bad = int(np.count_nonzero(~np.isfinite(a)))
         if bad:
             lines.append(f"  WARNING: {bad} non-finite value(s) in {name}")
+    if "velocity" in s and "code" in s and n:
+        fluid = np.asarray(s["code"]) == 0
+        if fluid.any():
+            speed = np.linalg.norm(np.asarray(s["velocity"], dtype=np.float64)[fluid], axis=1)
+            lines.append(f"fluid speed (m/s): mean {speed.mean():.6g}, max {speed.max():.6g}")
     return "\n".join(lines)
 
 
