@@ -110,13 +110,47 @@ def analyse(run, label):
                 part_slope=part_slope, part_level=part_level, part_wall=part_wall)
 
 
+def surface(run, label):
+    """The free surface in every snapshot, in dp against H: the mean of the centre's top row
+    (particles within dp/2 of the highest one there, 0.3 to 0.7 of the width; the row's upper
+    edge, centre + dp/2), the same for the top row within 2 dp of the x walls, and the highest
+    particle within 2 dp of any side wall (upper edge). A sloshing mode shows as the centre
+    and the walls moving in opposite phase."""
+    with open(run + "/scene.toml", "rb") as f:
+        sc = tomllib.load(f)
+    dim, dp = sc["domain"]["dim"], sc["run"]["dp"]
+    fb = sc["fluid"][0]
+    H, L = fb["max"][2] - fb["min"][2], fb["max"][0] - fb["min"][0]
+    W = fb["max"][1] - fb["min"][1]
+    print(f"{label}: t, centre top row, top row by the x walls, highest by a side wall (dp above H)")
+    for snap in sorted(glob.glob(run + "/snapshots/snap_*.h5")):
+        with h5py.File(snap) as f:
+            code, pos, t = f["code"][:], f["position"][:], float(f.attrs.get("time", float("nan")))
+        fl = code == 0
+        x, y, z = pos[fl, 0] - fb["min"][0], pos[fl, 1] - fb["min"][1], pos[fl, 2] - fb["min"][2]
+        inner = (x > 0.3 * L) & (x < 0.7 * L)
+        by_x = (x < 2 * dp) | (x > L - 2 * dp)
+        by_side = by_x.copy()
+        if dim == 3:
+            inner &= (y > 0.3 * W) & (y < 0.7 * W)
+            by_side |= (y < 2 * dp) | (y > W - 2 * dp)
+
+        def row(m):
+            return (np.mean(z[m & (z > z[m].max() - 0.5 * dp)]) + 0.5 * dp - H) / dp
+
+        print(f"  {t:.4f} s: {row(inner):+.3f}  {row(by_x):+.3f}  {(z[by_side].max() + 0.5 * dp - H) / dp:+.3f}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--surface", action="store_true",
+                    help="instead: the free surface's height in every snapshot (centre and walls)")
     ap.add_argument("runs", nargs="+")
     args = ap.parse_args()
     for r in args.runs:
         run, _, label = r.partition(":")
-        analyse(run.rstrip("/"), label or run.rstrip("/").split("/")[-1])
+        label = label or run.rstrip("/").split("/")[-1]
+        (surface if args.surface else analyse)(run.rstrip("/"), label)
 
 
 if __name__ == "__main__":
