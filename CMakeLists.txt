@@ -7,6 +7,9 @@ project(Breach VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 try-compiles a C fi
 set(BREACH_CUDA "AUTO" CACHE STRING "Build the CUDA backend: AUTO (when nvcc is found), ON, OFF")
 set_property(CACHE BREACH_CUDA PROPERTY STRINGS AUTO ON OFF)
 option(BREACH_TESTS "Build the GoogleTest suites" ON)
+# run.cell_cull in CUDA kernels: off by default, its code costs the force pass registers
+# (core/neighbours/cell_grid.h, kCellCullCompiled).
+option(BREACH_CUDA_CELL_CULL "Compile cell culling (run.cell_cull) into the CUDA kernels" OFF)
 option(BREACH_BENCHMARKS "Build the Google Benchmark cases" ON)
 option(BREACH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BREACH_FUZZ "Build the libFuzzer target fuzz_scene_reader (clang only)" OFF)
@@ -114,6 +117,9 @@ if(BREACH_HAVE_CUDA)
     $<$<COMPILE_LANGUAGE:CUDA>:-std=c++20 --extended-lambda --expt-relaxed-constexpr -lineinfo>)
   set_target_properties(breach_cuda PROPERTIES CUDA_SEPARABLE_COMPILATION OFF CUDA_STANDARD_REQUIRED OFF)
   target_compile_definitions(breach_cuda PUBLIC BREACH_WITH_CUDA=1)
+  if(BREACH_CUDA_CELL_CULL)
+    target_compile_definitions(breach_cuda PUBLIC BREACH_CUDA_CELL_CULL=1)
+  endif()
   target_link_libraries(breach_core PUBLIC breach_cuda)
 endif()
 

@@ -32,6 +32,20 @@ struct GridView {
   int cull;                 // 1: skip cells out of reach of the query (for_each_neighbour_direct)
 };
 
+// Cell culling in CUDA kernels (run.cell_cull) is compiled in only with
+// -DBREACH_CUDA_CELL_CULL=ON (CMake), because its code alone, taken or not, pushes the force
+// pass past the register cap of __launch_bounds__(128, 7) (exec_cuda.cuh): the Wendland /
+// artificial / no-diffusion ForcePass went from 72 registers and no spills to 72 registers
+// and 20 B of spill stores per thread (nvcc 13, sm_90, `-Xptxas -v`), the non-Newtonian ones
+// from 180 to 544 B, and on an H100 the DualSPHysics case at 1 M ran 5.43 ms per step, cull
+// on or off, against 4.85 before (validation/results/gpu-h100-2026-12-21-s18/). Without it
+// the CUDA walk is the whole block; the CPU always has both.
+#if defined(__CUDA_ARCH__) && !defined(BREACH_CUDA_CELL_CULL)
+inline constexpr bool kCellCullCompiled = false;
+#else
+inline constexpr bool kCellCullCompiled = true;
+#endif
+
 BREACH_HD int clamp_int(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
 BREACH_HD int cell_coord(real x, real origin, real inv_cell, int n) {
@@ -156,7 +170,7 @@ BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, 
         y = ((y % g.ny) + g.ny) % g.ny;
       }
       int lo = -g.reach, hi = g.reach;  // offsets along x of the cells to visit
-      if (g.cull) {
+      if (kCellCullCompiled && g.cull) {
         // t: x's place in its cell along each axis, in cells; gaps to other cells in metres.
         const real rc2 = g.support2 * real(1.1025);
         const real tx = (x.x - g.origin.x) * g.inv_cell.x - real(cx);
