@@ -90,8 +90,16 @@ struct BodyAccelerations {
   Vec3 value[kMaxBodies];
 };
 
+#ifndef BREACH_CUDA_MIN_BLOCKS_GHOST
+#define BREACH_CUDA_MIN_BLOCKS_GHOST 6
+#endif
+
 template <class Kernel>
 struct GhostPass {
+  // The CUDA launch bound (exec_cuda.cuh, MinBlocksPerSm): the pressure, density and (for the
+  // quadratic no-slip) velocity sums of the corrected system take 36 registers, and at the
+  // default 72 the pass spilled 152 B per thread (nvcc 13, sm_90, `-Xptxas -v`).
+  static constexpr int cuda_min_blocks_per_sm = BREACH_CUDA_MIN_BLOCKS_GHOST;
   GridView grid;
   Kernel kernel;
   TaitEos eos;

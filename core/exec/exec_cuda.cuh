@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
@@ -28,8 +29,18 @@ namespace detail {
 inline constexpr int kBlockSize = 128;
 inline constexpr int kMinBlocksPerSm = BREACH_CUDA_MIN_BLOCKS_PER_SM;
 static_assert(kBlockSize == kNeighbourBatchThreads, "the neighbour batch (cell_grid.h) has one shared-memory column per thread of a block");
+// A loop body may ask for its own bound with `static constexpr int cuda_min_blocks_per_sm`
+// (> 0; ForcePass does for the viscous laws, whose pair body does not fit 72 registers).
+template <class F, class = void>
+struct MinBlocksPerSm {
+  static constexpr int value = kMinBlocksPerSm;
+};
 template <class F>
-__global__ void __launch_bounds__(kBlockSize, kMinBlocksPerSm) for_each_kernel(int n, F f) {
+struct MinBlocksPerSm<F, std::void_t<decltype(F::cuda_min_blocks_per_sm)>> {
+  static constexpr int value = F::cuda_min_blocks_per_sm > 0 ? F::cuda_min_blocks_per_sm : kMinBlocksPerSm;
+};
+template <class F>
+__global__ void __launch_bounds__(kBlockSize, MinBlocksPerSm<F>::value) for_each_kernel(int n, F f) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) f(i);
 }

@@ -152,8 +152,21 @@ BREACH_HD real pair_shear_rate(Vec3 vij, Vec3 r, real r2) {
   return sqrtf(norm2(vij) / r2 + vr * vr / (real(3) * r2 * r2));
 }
 
+// The CUDA launch bound of the force pass for the non-Newtonian and laminar+SPS laws
+// (exec_cuda.cuh, MinBlocksPerSm): blocks of 128 threads per SM that the register count must
+// allow. The other passes keep BREACH_CUDA_MIN_BLOCKS_PER_SM (7: at most 72 registers),
+// which these pair bodies exceed (nvcc 13, sm_90, `-Xptxas -v`: the Herschel-Bulkley pass
+// with Fourtakas diffusion spills 650 B per thread at 7, 136 B at 5, none at 4, 123
+// registers).
+#ifndef BREACH_CUDA_MIN_BLOCKS_VISCOUS
+#define BREACH_CUDA_MIN_BLOCKS_VISCOUS 5
+#endif
+
 template <class Kernel, ViscosityKind Visc, DensityDiffusionKind Ddt>
 struct ForcePass {
+  // 0: the default bound.
+  static constexpr int cuda_min_blocks_per_sm =
+      (Visc == ViscosityKind::non_newtonian || Visc == ViscosityKind::laminar_sps) ? BREACH_CUDA_MIN_BLOCKS_VISCOUS : 0;
   InteractionParams p;
   Kernel kernel;
   const Real4* pos;
