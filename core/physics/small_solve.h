@@ -124,38 +124,63 @@ struct CorrectedSystem {
   BREACH_HD real shepard() const { return a[0][0]; }
 
   // One neighbour j: r = x_g - x_j, W and grad W (with respect to x_g), its volume V_j and
-  // the fields' right-hand-side weights.
+  // the fields' right-hand-side weights. All 16 entries are summed with fixed indices, in
+  // 2D too, where row and column 2 (y) are dropped afterwards (system()): on the GPU an
+  // index that depends on dim put these sums in local memory (a 304 B stack frame per
+  // thread), and MdbcPass cost half a force pass on the DualSPHysics case at 107 k
+  // (validation/results/gpu-h100-2026-12-21-s18/). The kept entries are the same sums in
+  // the same order as before, so the results are unchanged.
   BREACH_HD void add(Vec3 r, real w, Vec3 gw, real vol, const real (&rhs)[K]) {
     const real d[4] = {real(1), -r.x, -r.y, -r.z};  // 1, x_j - x_g
     const real gr[4] = {w, gw.x, gw.y, gw.z};
-    int ri = 0;
+#pragma unroll
     for (int row = 0; row < 4; ++row) {
-      if (dim == 2 && row == 2) continue;
-      int ci = 0;
-      for (int col = 0; col < 4; ++col) {
-        if (dim == 2 && col == 2) continue;
-        a[ri][ci] += vol * gr[row] * d[col];
-        ++ci;
-      }
-      for (int k = 0; k < K; ++k) b[ri][k] += rhs[k] * gr[row];
-      ++ri;
+#pragma unroll
+      for (int col = 0; col < 4; ++col) a[row][col] += vol * gr[row] * d[col];
+#pragma unroll
+      for (int k = 0; k < K; ++k) b[row][k] += rhs[k] * gr[row];
     }
   }
 
   // The condition number of the matrix made dimensionless with the length h (the gradient
   // rows times h, the position columns over h; determinant unchanged): 1 for a full support.
-  // Call before solve(), which consumes the sums.
   BREACH_HD real condition(real h) const {
     const int n = size();
-    real s[4][4] = {};
+    real s[4][4], rb[4][K];
+    system(s, rb);
     for (int r = 0; r < n; ++r)
-      for (int c = 0; c < n; ++c) s[r][c] = a[r][c] * (r > 0 ? h : real(1)) / (c > 0 ? h : real(1));
+      for (int c = 0; c < n; ++c) s[r][c] = s[r][c] * (r > 0 ? h : real(1)) / (c > 0 ? h : real(1));
     return condition_inf(s, n);
   }
 
-  // Solves in place (the sums are consumed): x[0][k] is f_k at the node, x[1..][k] its
+  // Solves the system (on a copy: the sums stay): x[0][k] is f_k at the node, x[1..][k] its
   // gradient (see gradient()). Returns the determinant (0 when singular, x then unset).
-  BREACH_HD real solve(real x[4][K]) { return solve_small_rhs<K>(a, b, size(), x); }
+  BREACH_HD real solve(real x[4][K]) const {
+    real m[4][4], rb[4][K];
+    system(m, rb);
+    return solve_small_rhs<K>(m, rb, size(), x);
+  }
+
+  // The system as its leading size() x size() block: a copy of the sums with fixed indices
+  // (so that the sums themselves are never indexed at run time and stay in registers), in
+  // 2D with row and column 3 (z) moved into 2.
+  BREACH_HD void system(real m[4][4], real rb[4][K]) const {
+#pragma unroll
+    for (int r = 0; r < 4; ++r) {
+#pragma unroll
+      for (int c = 0; c < 4; ++c) m[r][c] = a[r][c];
+#pragma unroll
+      for (int k = 0; k < K; ++k) rb[r][k] = b[r][k];
+    }
+    if (dim == 2) {
+#pragma unroll
+      for (int r = 0; r < 4; ++r) m[r][2] = m[r][3];
+#pragma unroll
+      for (int c = 0; c < 4; ++c) m[2][c] = m[3][c];
+#pragma unroll
+      for (int k = 0; k < K; ++k) rb[2][k] = rb[3][k];
+    }
+  }
 
   // The gradient of field k from a solution, as a 3-vector (y component 0 in 2D).
   BREACH_HD Vec3 gradient(const real x[4][K], int k) const {
