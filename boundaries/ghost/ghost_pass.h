@@ -98,7 +98,9 @@ template <class Kernel>
 struct GhostPass {
   // The CUDA launch bound (exec_cuda.cuh, MinBlocksPerSm): the pressure, density and (for the
   // quadratic no-slip) velocity sums of the corrected system take 36 registers, and at the
-  // default 72 the pass spilled 152 B per thread (nvcc 13, sm_90, `-Xptxas -v`).
+  // default 72 the pass spilled 152 B per thread (nvcc 13, sm_90, `-Xptxas -v`); at 5 it
+  // takes 96 and none. The time per step did not change measurably (dsph_107k_ghost 1.40-1.43
+  // ms against 1.42-1.43 at 7, H200, one call, validation/results/gpu-h100-2026-12-21-s18/).
   static constexpr int cuda_min_blocks_per_sm = BREACH_CUDA_MIN_BLOCKS_GHOST;
   GridView grid;
   Kernel kernel;

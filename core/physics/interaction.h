@@ -157,7 +157,9 @@ BREACH_HD real pair_shear_rate(Vec3 vij, Vec3 r, real r2) {
 // allow. The other passes keep BREACH_CUDA_MIN_BLOCKS_PER_SM (7: at most 72 registers),
 // which these pair bodies exceed (nvcc 13, sm_90, `-Xptxas -v`: the Herschel-Bulkley pass
 // with Fourtakas diffusion spills 650 B per thread at 7, 136 B at 5, none at 4, 123
-// registers).
+// registers). 5 measured fastest on the 3D Carbopol gate (carbopol_gate_300k_mdbc): 4.59 ms
+// per step against 4.72 at 7 and 4.86 at 4 (H100, one call), 3.97 against 4.07-4.10 at 7
+// (H200, one call, two rounds; validation/results/gpu-h100-2026-12-21-s18/).
 #ifndef BREACH_CUDA_MIN_BLOCKS_VISCOUS
 #define BREACH_CUDA_MIN_BLOCKS_VISCOUS 5
 #endif
