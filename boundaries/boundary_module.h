@@ -83,6 +83,9 @@ struct BoundaryOptions {
   // ghost: the inviscid terms see the wall's velocity, not the free-slip one
   // (physics.ghost_inviscid_velocity = "wall")
   bool inviscid_wall_velocity = false;
+  // mdbc, ghost: the Symplectic corrector reuses the predictor's boundary values
+  // (physics.boundary_update = "predictor")
+  bool update_predictor_only = false;
 };
 
 class BoundaryModule {

@@ -166,6 +166,11 @@ struct PhysicsSpec {
   // mirrored) or "wall" (the wall's own velocity, as Adami et al. 2012 and DualSPHysics 5.4's
   // mDBC; boundaries/ghost/ghost_pass.h).
   std::string ghost_inviscid_velocity = "free-slip";
+  // mdbc and ghost: when the module recomputes its boundary values from the fluid,
+  // "every-pass" (before each force pass) or "predictor" (Symplectic only: before the
+  // predictor's force pass; the corrector's reuses them, as DualSPHysics 5.4 does with its
+  // MdbcCorrector off). The second spares one boundary pass per step.
+  std::string boundary_update = "every-pass";
   InitialDensity initial_density = InitialDensity::hydrostatic;
   // Particle shifting: dr = A h |v| dt grad C (PHYSICS.md 6). A < 0 moves particles down the
   // concentration gradient (DualSPHysics' ShiftCoef, default -2). free_surface: the threshold

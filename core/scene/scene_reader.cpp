@@ -457,7 +457,7 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
                  "integrator", "verlet_steps", "verlet_filter", "cfl", "boundary", "initial_density", "shear_rate",
                  "viscous_form", "viscous_moments", "wall_mirror", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
-                 "wall_contact", "wall_contact_distance", "corrected_condition_max", "noslip_extrapolation", "ghost_inviscid_velocity", "shifting", "shifting_coefficient",
+                 "wall_contact", "wall_contact_distance", "corrected_condition_max", "noslip_extrapolation", "ghost_inviscid_velocity", "boundary_update", "shifting", "shifting_coefficient",
                  "shifting_free_surface"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
                                            {"cubic", KernelKind::cubic}};
@@ -575,6 +575,18 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
            "only used with boundary = 'ghost' (mDBC chooses its velocities with physics.mdbc_slip); got boundary = '" +
                ph.boundary + "'");
     ph.ghost_inviscid_velocity = *gi;
+  }
+  static const Choices<std::string> updates{{"every-pass", "every-pass"}, {"predictor", "predictor"}};
+  if (const auto bu = opt_choice(p, "boundary_update", updates)) {
+    if (ph.boundary != "mdbc" && ph.boundary != "ghost")
+      fail(p.get("boundary_update"), p.key("boundary_update"),
+           "only used with boundary = 'mdbc' or 'ghost' (DBC walls have no boundary pass); got boundary = '" +
+               ph.boundary + "'");
+    if (*bu == "predictor" && ph.integrator != IntegratorKind::symplectic)
+      fail(p.get("boundary_update"), p.key("boundary_update"),
+           "'predictor' skips the boundary pass of the Symplectic corrector; integrator = 'verlet' has one "
+           "force pass per step");
+    ph.boundary_update = *bu;
   }
   if (const auto sl = opt_choice(p, "mdbc_slip", slips)) {
     if (ph.boundary == "ghost")

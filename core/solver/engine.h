@@ -276,10 +276,16 @@ class Engine final : public EngineBase {
       shift_pass_ = false;  // shifting is taken at n + 1/2 and applied by the corrector only
       force_(*this);
       dt_terms(0);
-      Exec::for_each(n_, SymplecticPredictor{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(),
-                                             pos_.data(), vel_rho_.data(), carry()});
+      SymplecticPredictor pre{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(), pos_.data(), vel_rho_.data(), carry()};
+      if (boundary_->options().update_predictor_only) {
+        pre.keep_boundary = true;
+        pre.keep_nodes = boundary_->prepare_kind() == BoundaryPrepareKind::ghost_nodes ? ghost_.data() : nullptr;
+      }
+      Exec::for_each(n_, pre);
       shift_pass_ = true;
+      corrector_pass_ = true;
       force_(*this);
+      corrector_pass_ = false;
       dt_terms(1);
       Exec::for_each(n_, SymplecticCorrector{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(),
                                              pos_.data(), vel_rho_.data(), shift_out(), shift_params(), carry()});
@@ -589,7 +595,9 @@ class Engine final : public EngineBase {
     Kernel k;
     if constexpr (std::is_same_v<Kernel, WendlandC2>) k = e.wendland();
     else k = e.cubic();
-    e.boundary_pass(k);
+    // physics.boundary_update = "predictor": the corrector's pass sees the boundary values the
+    // predictor's pass computed from the fluid at t^n (SymplecticPredictor keeps them).
+    if (!(e.corrector_pass_ && e.boundary_->options().update_predictor_only)) e.boundary_pass(k);
     if constexpr (V == ViscosityKind::laminar_sps) {
       // Smagorinsky constant Cs = 0.12, C_I = 0.0066, Delta = dp / sqrt(dim) (DualSPHysics'
       // dp_sps). DualSPHysics 5.4 also folds a factor 2/3 into (Cs Delta)^2; Breach keeps the
@@ -738,6 +746,7 @@ class Engine final : public EngineBase {
   Buffer<Exec, std::uint32_t> id_, tmp_u32_, nl_index_, nl_count_;
   bool use_list_ = false;
   bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)
+  bool corrector_pass_ = false;  // the next force pass is the Symplectic corrector's
   Buffer<Exec, Real4> shift_, pos_carry_;
   std::uint32_t list_capacity_ = 0;
   Buffer<Exec, std::int32_t> flags_, contact_count_;

@@ -46,6 +46,7 @@ std::vector<std::string> SolverSetup::active_effects() const {
               (boundary == "mdbc"                                ? std::string("(") + kMdbcSlipNames[boundary_options.slip] + ")"
                : boundary == "ghost" ? ghost_effect_suffix(boundary_options)
                                      : std::string()));
+  if (boundary_options.update_predictor_only) e.push_back("boundary_update:predictor");
   if (!wall_tension) e.push_back("wall_tension:none");
   if (wall_contact_distance > 0) e.push_back("wall_contact:clamp");
   if (shifting != ShiftingKind::none)
@@ -175,6 +176,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.boundary_options.condition_max = ph.corrected_condition_max;
   s.boundary_options.quadratic_noslip = ph.noslip_extrapolation == "quadratic";
   s.boundary_options.inviscid_wall_velocity = ph.ghost_inviscid_velocity == "wall";
+  s.boundary_options.update_predictor_only = ph.boundary_update == "predictor";
   const bool has_normals = uses_ghost_offsets(make_boundary_module(s.boundary, s.boundary_options)->prepare_kind());
   {
     const std::string contact = ph.wall_contact.empty() ? (has_normals ? "clamp" : "none") : ph.wall_contact;

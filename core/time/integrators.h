@@ -161,11 +161,22 @@ struct SymplecticPredictor {
   Real4* pos;
   Real4* vel_rho;
   const Real4* carry = nullptr;  // position rounding remainders (add_compensated), or null
+  // physics.boundary_update = "predictor": the boundary values that the module's pass set
+  // before this step's first force pass stay for the corrector's (they are in vel_rho now;
+  // vel_rho0 holds the state before that pass). Every boundary particle (Marrone ghosts), or
+  // those with a ghost node (mDBC: g != 0; the others integrate continuity as DBC walls).
+  bool keep_boundary = false;
+  const Real4* keep_nodes = nullptr;
 
   BREACH_HD void operator()(int i) const {
     const Real4 p0 = pos0[i];
     const code_t code = code_of(p0);
     if (code == kOut) return;
+    if (keep_boundary && !is_fluid(code)) {
+      if (!keep_nodes) return;
+      const Real4 g = keep_nodes[i];
+      if (g.x != real(0) || g.y != real(0) || g.z != real(0)) return;
+    }
     const Real4 v0 = vel_rho0[i];
     const Real4 a = ace_drho[i];
     const real hdt = real(0.5) * c.dt;

@@ -105,6 +105,9 @@ INSTANTIATE_TEST_SUITE_P(
                                  "physics.noslip_extrapolation=quadratic", "physics.viscous_moments=normalised"},
         // Ghosts whose inviscid terms see the wall velocity (physics.ghost_inviscid_velocity).
         std::vector<std::string>{"physics.boundary=ghost", "physics.ghost_inviscid_velocity=wall"},
+        // The corrector reusing the predictor's boundary values (physics.boundary_update).
+        std::vector<std::string>{"physics.boundary=mdbc", "physics.boundary_update=predictor"},
+        std::vector<std::string>{"physics.boundary=ghost", "physics.boundary_update=predictor"},
         // Cell culling in the neighbour query (run.cell_cull): on the CPU bitwise the whole
         // block (NeighbourCull tests), so here the GPU's culled walk against it; with ghost
         // nodes, whose queries sit at mirrored points, and the list off.

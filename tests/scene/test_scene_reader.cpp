@@ -511,6 +511,10 @@ const BadCase kBadCases[] = {
      "artificial viscosity reads the free-slip one"},
     {"ghost_inviscid_with_mdbc.toml", {}, nullptr, 18, "physics.ghost_inviscid_velocity",
      "only used with boundary = 'ghost' (mDBC chooses its velocities with physics.mdbc_slip); got boundary = 'mdbc'"},
+    {"boundary_update_with_dbc.toml", {}, nullptr, 17, "physics.boundary_update",
+     "only used with boundary = 'mdbc' or 'ghost' (DBC walls have no boundary pass); got boundary = 'dbc'"},
+    {"boundary_update_with_verlet.toml", {}, nullptr, 18, "physics.boundary_update",
+     "'predictor' skips the boundary pass of the Symplectic corrector; integrator = 'verlet' has one"},
 };
 
 TEST(SceneReader, MalformedScenes) {

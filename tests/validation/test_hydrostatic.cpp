@@ -145,6 +145,26 @@ TEST(Hydrostatic, Tank2DWithMdbc) {
   EXPECT_LT(r.bed_pressure_error, 0.0125);
   EXPECT_EQ(r.wall_contacts, 0) << "the wall pressure holds a tank at rest off the wall: the clamp must not act";
 }
+// physics.boundary_update = "predictor" (the Symplectic corrector reuses the predictor's
+// boundary values, as DualSPHysics does): the same tank and the same bounds for mDBC and ghost
+// walls. The walls' values then lag the fluid by half a step, which at rest is nothing.
+TEST(Hydrostatic, Tank2DWithMdbcPredictorUpdate) {
+  const Result r =
+      run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0, {"physics.boundary=mdbc", "physics.boundary_update=predictor"});
+  expect_at_rest(r, 1.0);
+  EXPECT_LE(r.gap_dp, 0.6);
+  EXPECT_LT(r.bed_pressure_error, 0.0125);
+  EXPECT_EQ(r.wall_contacts, 0);
+}
+TEST(Hydrostatic, Tank2DWithGhostPredictorUpdate) {
+  const Result r =
+      run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0, {"physics.boundary=ghost", "physics.boundary_update=predictor"});
+  expect_at_rest(r, 1.0);
+  EXPECT_LE(r.gap_dp, 0.6);
+  EXPECT_EQ(r.wall_contacts, 0);
+  EXPECT_LE(r.bed_pressure_error, 0.01);
+  EXPECT_LE(r.wall_pressure_error, 0.01);
+}
 // DBC in 3D at dp 0.025 m (the module tests below use 0.02 m; DBC's at-rest checks hold at
 // either, and this keeps CI's time down: 0.4x the cost).
 TEST(Hydrostatic, Tank3DWithDbc) {
