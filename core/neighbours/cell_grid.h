@@ -36,10 +36,11 @@ struct GridView {
 // -DBREACH_CUDA_CELL_CULL=ON (CMake), because its code alone, taken or not, pushes the force
 // pass past the register cap of __launch_bounds__(128, 7) (exec_cuda.cuh): the Wendland /
 // artificial / no-diffusion ForcePass went from 72 registers and no spills to 72 registers
-// and 20 B of spill stores per thread (nvcc 13, sm_90, `-Xptxas -v`), the non-Newtonian ones
-// from 180 to 544 B, and on an H100 the DualSPHysics case at 1 M ran 5.43 ms per step, cull
-// on or off, against 4.85 before (validation/results/gpu-h100-2026-12-21-s18/). Without it
-// the CUDA walk is the whole block; the CPU always has both.
+// and 20 B of spill stores per thread (nvcc 13, sm_90, `-Xptxas -v`; the non-Newtonian ones,
+// already spilling, from 492 to 544 B). Compiled out, the DualSPHysics case at 1 M runs 5.29
+// ms per step on an H100 against 5.41 (one call; cull on: 5.44 at 1 M, but 0.98 against 1.05
+// ms at 107 k; validation/results/gpu-h100-2026-12-21-s18/). Without it the CUDA walk is the
+// whole block; the CPU always has both.
 #if defined(__CUDA_ARCH__) && !defined(BREACH_CUDA_CELL_CULL)
 inline constexpr bool kCellCullCompiled = false;
 #else
