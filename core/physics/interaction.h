@@ -160,6 +160,14 @@ BREACH_HD real pair_shear_rate(Vec3 vij, Vec3 r, real r2) {
 // registers). 5 measured fastest on the 3D Carbopol gate (carbopol_gate_300k_mdbc): 4.59 ms
 // per step against 4.72 at 7 and 4.86 at 4 (H100, one call), 3.97 against 4.07-4.10 at 7
 // (H200, one call, two rounds; validation/results/gpu-h100-2026-12-21-s18/).
+// The artificial-viscosity force pass (the DualSPHysics case and the water gate): 8 blocks per
+// SM, 64 registers with 24 B of spills, against 7 blocks, 72 registers and none. On an H100
+// in one call (two rounds, validation/results/gpu-h100-2026-12-21-s18/ call 6): dsph_1m 5.07
+// ms per step against 5.29, water_gate_300k_mdbc 2.51 against 2.60, dsph_107k 1.03 against
+// 1.00 (the small case loses 2.5 %). 0 keeps the default bound.
+#ifndef BREACH_CUDA_MIN_BLOCKS_ARTIFICIAL
+#define BREACH_CUDA_MIN_BLOCKS_ARTIFICIAL 8
+#endif
 #ifndef BREACH_CUDA_MIN_BLOCKS_VISCOUS
 #define BREACH_CUDA_MIN_BLOCKS_VISCOUS 5
 #endif
@@ -168,7 +176,9 @@ template <class Kernel, ViscosityKind Visc, DensityDiffusionKind Ddt>
 struct ForcePass {
   // 0: the default bound.
   static constexpr int cuda_min_blocks_per_sm =
-      (Visc == ViscosityKind::non_newtonian || Visc == ViscosityKind::laminar_sps) ? BREACH_CUDA_MIN_BLOCKS_VISCOUS : 0;
+      (Visc == ViscosityKind::non_newtonian || Visc == ViscosityKind::laminar_sps) ? BREACH_CUDA_MIN_BLOCKS_VISCOUS
+      : Visc == ViscosityKind::artificial                                            ? BREACH_CUDA_MIN_BLOCKS_ARTIFICIAL
+                                                                                      : 0;
   InteractionParams p;
   Kernel kernel;
   const Real4* pos;
