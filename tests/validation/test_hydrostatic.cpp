@@ -148,23 +148,20 @@ TEST(Hydrostatic, Tank2DWithMdbc) {
 // physics.boundary_update = "predictor" (the Symplectic corrector reuses the predictor's
 // boundary values, as DualSPHysics does): the same tank and the same bounds for mDBC and ghost
 // walls. The walls' values then lag the fluid by half a step, which at rest is nothing.
-TEST(Hydrostatic, Tank2DWithMdbcPredictorUpdate) {
-  const Result r =
-      run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0, {"physics.boundary=mdbc", "physics.boundary_update=predictor"});
+// The bounds are the every-pass tests' (Tank2DWithMdbc, Tank2DWithGhost); mDBC's first wall
+// layer, which Tank2DWithMdbc only reports (1.01 %), gets its bed row's 1.25 %. Measured with
+// "predictor" (CPU, session 18): mDBC bed row 0.92 %, wall layer 1.01 %; ghost 0.89 %, 0.88 %.
+void expect_predictor_update_at_rest(const std::string& module, double bed_bound, double wall_bound) {
+  const Result r = run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0,
+                            {"physics.boundary=" + module, "physics.boundary_update=predictor"});
   expect_at_rest(r, 1.0);
-  EXPECT_LE(r.gap_dp, 0.6);
-  EXPECT_LT(r.bed_pressure_error, 0.0125);
-  EXPECT_EQ(r.wall_contacts, 0);
+  EXPECT_LE(r.gap_dp, 0.6) << module;
+  EXPECT_EQ(r.wall_contacts, 0) << module;
+  EXPECT_LE(r.bed_pressure_error, bed_bound) << module;
+  EXPECT_LE(r.wall_pressure_error, wall_bound) << module;
 }
-TEST(Hydrostatic, Tank2DWithGhostPredictorUpdate) {
-  const Result r =
-      run_tank("hydrostatic2d.toml", 0.5, 0.0, 1.0, {"physics.boundary=ghost", "physics.boundary_update=predictor"});
-  expect_at_rest(r, 1.0);
-  EXPECT_LE(r.gap_dp, 0.6);
-  EXPECT_EQ(r.wall_contacts, 0);
-  EXPECT_LE(r.bed_pressure_error, 0.01);
-  EXPECT_LE(r.wall_pressure_error, 0.01);
-}
+TEST(Hydrostatic, Tank2DWithMdbcPredictorUpdate) { expect_predictor_update_at_rest("mdbc", 0.0125, 0.0125); }
+TEST(Hydrostatic, Tank2DWithGhostPredictorUpdate) { expect_predictor_update_at_rest("ghost", 0.01, 0.01); }
 // DBC in 3D at dp 0.025 m (the module tests below use 0.02 m; DBC's at-rest checks hold at
 // either, and this keeps CI's time down: 0.4x the cost).
 TEST(Hydrostatic, Tank3DWithDbc) {
