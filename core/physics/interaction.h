@@ -172,7 +172,13 @@ BREACH_HD real pair_shear_rate(Vec3 vij, Vec3 r, real r2) {
 #define BREACH_CUDA_MIN_BLOCKS_VISCOUS 5
 #endif
 
-template <class Kernel, ViscosityKind Visc, DensityDiffusionKind Ddt>
+// `Extras`: whether the pass carries the rarely-used per-pair sums: particle shifting's
+// grad C and div r, the force probe's share of one body, and the Morris form's viscous
+// moments (physics.viscous_moments). Without them (the engine picks false when the scene asks
+// for none of the three, engine.h select_force) the pair body is the lean one every
+// DualSPHysics-like scene needs; the sums it drops are the only difference, so results are
+// unchanged.
+template <class Kernel, ViscosityKind Visc, DensityDiffusionKind Ddt, bool Extras = true>
 struct ForcePass {
   // 0: the default bound.
   static constexpr int cuda_min_blocks_per_sm =
@@ -256,7 +262,7 @@ struct ForcePass {
       }
       drho += m_j * dot(vij, gw) * (rho_i / rho_j);
       const Vec3 acc_before = acc;
-      if (p.shift) {  // uniform across the pass: no divergence
+      if (Extras && p.shift) {  // uniform across the pass: no divergence
         if (shift_counts(p.shift_mode, cj)) {
           const real vol = m_j / rho_j;
           grad_c += vol * gw;
@@ -320,7 +326,7 @@ struct ForcePass {
             acc += (m_j * real(2) * mu_ij * inv_rr * (fr * r2) * inv_r2e) * vv;
           }
         }
-        if (p.viscous_moments) {  // Morris form: its sum and its moment (kernel_moment_factor)
+        if (Extras && p.viscous_moments) {  // Morris form: its sum and its moment (kernel_moment_factor)
           const Vec3 a_pair = acc - acc_before_visc;
           acc_visc += a_pair;
           if (cj == p.force_code) acc_visc_body += a_pair;
@@ -330,7 +336,7 @@ struct ForcePass {
         const Vec3 vv = (!fluid_j && p.viscous_velocity) ? vi - xyz(p.viscous_velocity[j]) : vij;
         const Vec3 a_lam = (m_j * real(4) * p.nu * (fr * r2) * inv_r2e / (rho_i + rho_j)) * vv;
         acc += a_lam;
-        if (p.viscous_moments) {  // the laminar Morris term: its sum and its moment (as above)
+        if (Extras && p.viscous_moments) {  // the laminar Morris term: its sum and its moment (as above)
           acc_visc += a_lam;
           if (cj == p.force_code) acc_visc_body += a_lam;
           visc_moment -= (m_j / rho_j) * fr * r2 * r2 * inv_r2e;
@@ -349,7 +355,7 @@ struct ForcePass {
 
       // A boundary neighbour: DBC cancels the particle's DDT (rule ddt_off_near_boundary);
       // mDBC's wall densities are fluid-like and enter the sum like fluid neighbours.
-      if (cj == p.force_code) acc_body += acc - acc_before;  // the pair's share, for the force probe
+      if (Extras && cj == p.force_code) acc_body += acc - acc_before;  // the pair's share, for the force probe
       if constexpr (Ddt == DensityDiffusionKind::molteni) {
         if (!fluid_j && p.rule.ddt_off_near_boundary) boundary_nb = true;
         else ddt += m_j * (rho_i / rho_j - real(1)) * (fr * r2) * inv_r2e;
@@ -375,7 +381,7 @@ struct ForcePass {
       if (fluid_i && !cancel) drho += p.ddt_coef * ddt;
     }
     if constexpr (Visc != ViscosityKind::artificial) {
-      if (p.viscous_moments && fluid_i) {  // the viscous sum divided by its moment
+      if (Extras && p.viscous_moments && fluid_i) {  // the viscous sum divided by its moment
         const real extra = kernel_moment_factor(visc_moment * p.inv_dim) - real(1);
         acc += extra * acc_visc;
         acc_body += extra * acc_visc_body;
@@ -383,8 +389,8 @@ struct ForcePass {
     }
     ace_drho[i] = Real4{acc.x, acc.y, acc.z, drho};
     visc_dt[i] = visc_max;
-    if (p.shift && fluid_i) p.shift[i] = shift_off ? shift_blocked() : Real4{grad_c.x, grad_c.y, grad_c.z, div_r};
-    if (p.force_code != code_t(-2)) body_force[i] = Real4{acc_body.x, acc_body.y, acc_body.z, 0};
+    if (Extras && p.shift && fluid_i) p.shift[i] = shift_off ? shift_blocked() : Real4{grad_c.x, grad_c.y, grad_c.z, div_r};
+    if (Extras && p.force_code != code_t(-2)) body_force[i] = Real4{acc_body.x, acc_body.y, acc_body.z, 0};
     if constexpr (Visc == ViscosityKind::non_newtonian)
       if (p.fda) nu_pair_max[i] = nu_pair;
   }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <type_traits>
 #include <string>
 #include <vector>
@@ -589,7 +590,7 @@ class Engine final : public EngineBase {
     }
   }
 
-  template <class Kernel, ViscosityKind V, DensityDiffusionKind D>
+  template <class Kernel, ViscosityKind V, DensityDiffusionKind D, bool Extras>
   static void run_force(Engine& e) {
     e.boundary_->prepare(PrepareContext{Exec::name, e.n_, e.grid(), e.pos_.data(), e.vel_rho_.data(), e.t_});
     Kernel k;
@@ -611,20 +612,33 @@ class Engine final : public EngineBase {
         passes::StrainRateLauncher<Exec, Kernel>::run(e, k);
     }
     Exec::for_each(e.n_, PressurePass{e.eos_(), e.vel_rho_.data(), e.press_.data()});
-    ForcePass<Kernel, V, D> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.press_.data(), e.sps_.data(),
+    ForcePass<Kernel, V, D, Extras> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.press_.data(), e.sps_.data(),
                               e.nu_.data(), e.ace_drho_.data(), e.visc_dt_.data(), e.nu_.data(),
                               e.body_force_.data()};
+    if constexpr (!Extras) {  // select_force's promise: none of the sums the lean pass drops is asked for
+      if (f.p.shift || f.p.force_code != code_t(-2) || f.p.viscous_moments)
+        throw std::logic_error("ForcePass without extras was picked for a scene that needs them");
+    }
     Exec::for_each_dynamic(e.n_, f);
   }
 
+  // Whether the force pass must carry shifting's sums, the force probe or the viscous
+  // moments (ForcePass's `Extras`); the lean pass otherwise.
+  bool force_extras() const {
+    return s_.shifting != ShiftingKind::none || s_.force_body >= 0 || s_.viscous_moments;
+  }
+  template <class Kernel, ViscosityKind V, DensityDiffusionKind D>
+  ForceFn pick_extras() {
+    return force_extras() ? &run_force<Kernel, V, D, true> : &run_force<Kernel, V, D, false>;
+  }
   template <class Kernel, ViscosityKind V>
   ForceFn pick_ddt() {
     switch (s_.density_diffusion) {
-      case DensityDiffusionKind::none: return &run_force<Kernel, V, DensityDiffusionKind::none>;
-      case DensityDiffusionKind::molteni: return &run_force<Kernel, V, DensityDiffusionKind::molteni>;
-      case DensityDiffusionKind::fourtakas: return &run_force<Kernel, V, DensityDiffusionKind::fourtakas>;
+      case DensityDiffusionKind::none: return pick_extras<Kernel, V, DensityDiffusionKind::none>();
+      case DensityDiffusionKind::molteni: return pick_extras<Kernel, V, DensityDiffusionKind::molteni>();
+      case DensityDiffusionKind::fourtakas: return pick_extras<Kernel, V, DensityDiffusionKind::fourtakas>();
       case DensityDiffusionKind::fourtakas_full:
-        return &run_force<Kernel, V, DensityDiffusionKind::fourtakas_full>;
+        return pick_extras<Kernel, V, DensityDiffusionKind::fourtakas_full>();
     }
     return nullptr;
   }
