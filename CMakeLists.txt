@@ -10,6 +10,13 @@ option(BREACH_TESTS "Build the GoogleTest suites" ON)
 # run.cell_cull in CUDA kernels: off by default, its code costs the force pass registers
 # (core/neighbours/cell_grid.h, kCellCullCompiled).
 option(BREACH_CUDA_CELL_CULL "Compile cell culling (run.cell_cull) into the CUDA kernels" OFF)
+# Fast division, square root and denormal flushing in CUDA kernels (nvcc -prec-div=false
+# -prec-sqrt=false -ftz=true): the force pass's divisions and square roots become the
+# hardware's approximations (at most 2 ulp, denormals flushed to zero), as DualSPHysics builds
+# with -use_fast_math. Transcendentals (powf in the equation of state, expf, logf) stay the
+# accurate ones. Alone, ON measured 0.830 against 1.021 ms per step for the DualSPHysics case
+# at 107 k and 4.22 against 5.08 at 1 M (H100, one call; tests/benchmarks/README.md, session 19).
+option(BREACH_CUDA_FAST_ARITHMETIC "Approximate division and sqrt, flushed denormals, in CUDA kernels" ON)
 option(BREACH_BENCHMARKS "Build the Google Benchmark cases" ON)
 option(BREACH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(BREACH_FUZZ "Build the libFuzzer target fuzz_scene_reader (clang only)" OFF)
@@ -119,6 +126,10 @@ if(BREACH_HAVE_CUDA)
   target_compile_definitions(breach_cuda PUBLIC BREACH_WITH_CUDA=1)
   if(BREACH_CUDA_CELL_CULL)
     target_compile_definitions(breach_cuda PUBLIC BREACH_CUDA_CELL_CULL=1)
+  endif()
+  if(BREACH_CUDA_FAST_ARITHMETIC)
+    target_compile_options(breach_cuda PRIVATE
+      $<$<COMPILE_LANGUAGE:CUDA>:-prec-div=false -prec-sqrt=false -ftz=true>)
   endif()
   target_link_libraries(breach_core PUBLIC breach_cuda)
 endif()
