@@ -50,13 +50,18 @@ struct WallContactPass {
   Real4* vel_rho_prev;      // Verlet's level n (its approach velocity goes too); may be null
   std::int32_t* count;      // per slot; only the sum is meaningful (slots are not sorted)
 
-  BREACH_HD void operator()(int i) const {
+  // ln: this thread's share of the walk (Lanes, core/exec/hd.h). The lane that found the
+  // nearest surface point applies the constraint. Equal distances are common (a fluid
+  // particle on the bisector of a corner, lattice walls), and the wall they pick decides the
+  // push, so ties go to the lowest boundary index j, whatever the lanes: on a non-periodic
+  // grid that is the first one a whole walk meets (sorted cells, visited in key order).
+  BREACH_HD void operator()(int i, Lanes ln = {}) const {
     Real4 p = pos[i];
     if (!is_fluid(code_of(p))) return;
     const Vec3 x = xyz(p);
     real best = real(3.0e38);
     Vec3 xs{0, 0, 0}, n{0, 0, 0};
-    int wall = -1;
+    int wall = -1, best_j = 0x7fffffff;
     for_each_neighbour_in(grid, NeighbourPart::boundary, pos, x, [&](int j, Vec3, real) {
       const Real4 g = ghost[j];
       const real gl2 = g.x * g.x + g.y * g.y + g.z * g.z;
@@ -64,14 +69,20 @@ struct WallContactPass {
       const Real4 pj = pos[j];
       const Vec3 s{pj.x + real(0.5) * g.x, pj.y + real(0.5) * g.y, pj.z + real(0.5) * g.z};
       const real d2 = norm2(x - s);
-      if (d2 < best) {
+      if (d2 < best || (d2 == best && j < best_j)) {
         best = d2;
+        best_j = j;
         xs = s;
         const real inv = real(1) / sqrtf(gl2);
         n = Vec3{g.x * inv, g.y * inv, g.z * inv};
         wall = code_of(pj);
       }
-    });
+    }, ln);
+    if (ln.count > 1) {  // every lane of the group takes part in both exchanges
+      const real nearest = lane_min(best, ln);
+      const int first_j = lane_min(wall >= 0 && best == nearest ? best_j : 0x7fffffff, ln);
+      if (wall < 0 || best != nearest || best_j != first_j) return;
+    }
     if (wall < 0) return;
     const real s = dot(x - xs, n);
     if (s >= s_min || s < -depth_max) return;

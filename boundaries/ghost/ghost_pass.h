@@ -118,14 +118,15 @@ struct GhostPass {
   bool quadratic_noslip = false;  // physics.noslip_extrapolation = "quadratic" (see the header)
   bool inviscid_wall_velocity = false;  // physics.ghost_inviscid_velocity = "wall" (see the header)
 
-  BREACH_HD void operator()(int i) const {
-    if (quadratic_noslip && viscous_velocity) set<5>(i);
-    else set<2>(i);
+  // ln: this thread's share of the node's walk (Lanes, core/exec/hd.h); lane 0 writes.
+  BREACH_HD void operator()(int i, Lanes ln = {}) const {
+    if (quadratic_noslip && viscous_velocity) set<5>(i, ln);
+    else set<2>(i, ln);
   }
 
   // K = 2: the fields p, rho at the node; K = 5: also the velocity (quadratic no-slip).
   template <int K>
-  BREACH_HD void set(int i) const {
+  BREACH_HD void set(int i, Lanes ln) const {
     const Real4 p4 = pos[i];
     const code_t c = code_of(p4);
     if (!is_boundary(c)) return;
@@ -136,7 +137,7 @@ struct GhostPass {
     }
     const Real4 g4 = ghost[i];
     if (g4.x == real(0) && g4.y == real(0) && g4.z == real(0)) {  // no wetted surface
-      plain(i, v_wall);
+      if (ln.lane == 0) plain(i, v_wall);
       return;
     }
     const Vec3 g{g4.x, g4.y, g4.z};
@@ -161,7 +162,13 @@ struct GhostPass {
         sys.add(r, w, kernel.f(rr) * r, vol, {vol * pj, vol * vj.w});  // grad W with respect to x_g
       vsum += (vol * w) * xyz(vj);
       psum += (vol * w) * (pj + vj.w * dot(ga, r));
-    });
+    }, ln);
+    if (ln.count > 1) {
+      sys.lane_reduce(ln);
+      vsum = Vec3{lane_sum(vsum.x, ln), lane_sum(vsum.y, ln), lane_sum(vsum.z, ln)};
+      psum = lane_sum(psum, ln);
+      if (ln.lane != 0) return;
+    }
     const real shepard = sys.shepard();
     if (shepard < real(0.1)) {  // the node sees (almost) no fluid
       plain(i, v_wall);

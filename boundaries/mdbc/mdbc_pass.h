@@ -65,13 +65,14 @@ struct MdbcPass {
   Real4* viscous_velocity = nullptr;  // no-slip-viscous: the viscous terms' velocities (may be null)
   real condition_max = kCorrectedConditionMax;  // the corrected values' condition-number bound (small_solve.h)
 
-  BREACH_HD void operator()(int i) const {
+  // ln: this thread's share of the node's walk (Lanes, core/exec/hd.h); lane 0 writes.
+  BREACH_HD void operator()(int i, Lanes ln = {}) const {
     const Real4 p4 = pos[i];
     const code_t c = code_of(p4);
     if (!is_boundary(c)) return;
     Vec3 v_wall{0, 0, 0};
     if (is_body(c)) v_wall = bodies.velocity[c - kBodyBase];
-    if (viscous_velocity) viscous_velocity[i] = Real4{v_wall.x, v_wall.y, v_wall.z, 0};  // unless set below
+    if (viscous_velocity && ln.lane == 0) viscous_velocity[i] = Real4{v_wall.x, v_wall.y, v_wall.z, 0};  // unless set below
     const Real4 g4 = ghost[i];
     if (g4.x == real(0) && g4.y == real(0) && g4.z == real(0)) return;
     const Vec3 xg = Vec3{p4.x + g4.x, p4.y + g4.y, p4.z + g4.z};
@@ -87,7 +88,12 @@ struct MdbcPass {
       const real vol = mass_fluid / vj.w;
       sys.add(r, w, kernel.f(rr) * r, vol, {mass_fluid});  // grad W with respect to x_g
       vsum += (vol * w) * xyz(vj);
-    });
+    }, ln);
+    if (ln.count > 1) {
+      sys.lane_reduce(ln);
+      vsum = Vec3{lane_sum(vsum.x, ln), lane_sum(vsum.y, ln), lane_sum(vsum.z, ln)};
+      if (ln.lane != 0) return;
+    }
     const real shepard = sys.shepard();
     Real4 out = vel_rho[i];
     if (shepard < real(0.1)) {  // the ghost node sees (almost) no fluid

@@ -39,6 +39,10 @@ struct CpuExec {
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::int64_t i = 0; i < n; ++i) f(static_cast<int>(i));
   }
+  // One thread per particle on the CPU: the lanes of a GPU walk (Lanes, hd.h) are ignored.
+  template <class F>
+  static void for_each_lanes(std::int64_t n, int /*lanes*/, F f) { for_each_dynamic(n, f); }
+  static std::int64_t resident_threads() { return 0; }
 
   static void* allocate(std::size_t bytes) {
     if (bytes == 0) return nullptr;

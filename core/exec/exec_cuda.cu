@@ -124,4 +124,11 @@ std::string CudaExec::device_name() {
   return p.name;
 }
 
+std::int64_t CudaExec::resident_threads() {
+  int dev = 0, sms = 0;
+  cuda_check(cudaGetDevice(&dev), "cudaGetDevice");
+  cuda_check(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, dev), "cudaDeviceGetAttribute");
+  return std::int64_t(sms) * 1024;
+}
+
 }  // namespace breach

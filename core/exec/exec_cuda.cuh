@@ -45,6 +45,22 @@ __global__ void __launch_bounds__(kBlockSize, MinBlocksPerSm<F>::value) for_each
   if (i < n) f(i);
 }
 
+// n particles, 2^log2_lanes adjacent threads each (Lanes, hd.h): f(i, lanes). A particle's
+// lanes are in one warp, and all of them return here or call f.
+template <class F>
+__global__ void __launch_bounds__(kBlockSize, MinBlocksPerSm<F>::value)
+    for_each_lanes_kernel(int n, int log2_lanes, F f) {
+  const int t = blockIdx.x * blockDim.x + threadIdx.x;
+  const int i = t >> log2_lanes;
+  if (i >= n) return;
+  Lanes ln;
+  ln.count = 1 << log2_lanes;
+  ln.lane = t & (ln.count - 1);
+  const unsigned group = ln.count == 32 ? 0xffffffffu : (1u << ln.count) - 1u;
+  ln.mask = group << ((threadIdx.x & 31) & ~(ln.count - 1));
+  f(i, ln);
+}
+
 // Max that propagates NaN (as the positive quiet NaN, whose bits order above +inf).
 __device__ __forceinline__ real nan_max(real a, real b) {
   if (a != a || b != b) return __int_as_float(0x7fc00000);
@@ -106,6 +122,22 @@ struct CudaExec {
   }
   template <class F>
   static void for_each_dynamic(std::int64_t n, F f) { for_each(n, f); }
+  // Each of n particles on `lanes` adjacent threads (1, 2, 4, 8, 16 or 32), f(i, Lanes).
+  template <class F>
+  static void for_each_lanes(std::int64_t n, int lanes, F f) {
+    if (lanes <= 1) return for_each(n, f);
+    if (n <= 0) return;
+    int log2_lanes = 0;
+    while ((1 << log2_lanes) < lanes) ++log2_lanes;
+    if ((1 << log2_lanes) != lanes || lanes > 32) throw std::invalid_argument("lanes must be a power of two up to 32");
+    const std::int64_t threads = n << log2_lanes;
+    const int blocks = static_cast<int>((threads + block_size - 1) / block_size);
+    detail::for_each_lanes_kernel<<<blocks, block_size>>>(static_cast<int>(n), log2_lanes, f);
+    cuda_check(cudaGetLastError(), "kernel launch");
+  }
+  // Threads the device holds at once at 1024 per SM (8 blocks of 128, the artificial-viscosity
+  // force pass's bound): what a scene's walkers are measured against when choosing lanes.
+  static std::int64_t resident_threads();
 
   // out[k] = max(out[k], max_i v_k(i)) (exec_cpu.h); out is device memory.
   template <int K, class F>

@@ -52,6 +52,54 @@ BREACH_HD real norm2(Vec3 a) { return dot(a, a); }
 BREACH_HD real rmax(real a, real b) { return a > b ? a : b; }
 BREACH_HD real rmin(real a, real b) { return a < b ? a : b; }
 
+// One particle's neighbour walk shared by `count` adjacent threads of a warp (CUDA kernels
+// launched with Exec::for_each_lanes; always one lane on the CPU). Lane k takes the
+// candidates k, k + count, k + 2 count, ... of every candidate range, so the lanes together
+// visit each candidate once, and their partial sums meet in lane_sum / lane_max / lane_any,
+// which leave the whole result in every lane. Why: a scene of about 10^5 particles gives a
+// GPU too few threads with the heavy walks (the fluid's) to hide their load latency;
+// count > 1 multiplies them (tests/benchmarks/README.md, session 19). `mask` names the
+// group's threads in their warp (count is a power of two up to 32, groups aligned).
+struct Lanes {
+  int lane = 0;
+  int count = 1;
+  unsigned mask = 0xffffffffu;
+};
+// v combined over the lanes of the group by `op` (a butterfly of warp shuffles); T is real
+// or int.
+template <class T, class Op>
+BREACH_HD T lane_fold(T v, const Lanes& l, Op op) {
+#if defined(__CUDA_ARCH__)
+  for (int o = l.count >> 1; o > 0; o >>= 1) v = op(v, __shfl_xor_sync(l.mask, v, o, l.count));
+#else
+  (void)l;
+  (void)op;
+#endif
+  return v;
+}
+struct LaneAdd {
+  BREACH_HD real operator()(real a, real b) const { return a + b; }
+};
+struct LaneMax {
+  BREACH_HD real operator()(real a, real b) const { return rmax(a, b); }
+};
+struct LaneMin {
+  template <class T>
+  BREACH_HD T operator()(T a, T b) const { return b < a ? b : a; }
+};
+BREACH_HD real lane_sum(real v, const Lanes& l) { return lane_fold(v, l, LaneAdd{}); }
+BREACH_HD real lane_max(real v, const Lanes& l) { return lane_fold(v, l, LaneMax{}); }
+BREACH_HD real lane_min(real v, const Lanes& l) { return lane_fold(v, l, LaneMin{}); }
+BREACH_HD int lane_min(int v, const Lanes& l) { return lane_fold(v, l, LaneMin{}); }
+BREACH_HD bool lane_any(bool v, const Lanes& l) {
+#if defined(__CUDA_ARCH__)
+  return l.count > 1 ? __any_sync(l.mask, v) != 0 : v;
+#else
+  (void)l;
+  return v;
+#endif
+}
+
 // Particle codes, stored bit-exactly in the w component of the position.
 //   kFluid               an ordinary fluid particle
 //   kFixedWall           a wall particle that never moves

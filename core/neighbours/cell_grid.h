@@ -134,9 +134,11 @@ BREACH_HD bool candidate_in_support(const GridView& g, const Real4* positions, V
 // CandidateRanges in order, j ascending in each). `positions` are the sorted particle
 // positions (w = code). The nested loops, not CandidateRanges' flat index, are the form
 // measured on the H100 (no integer division per range).
+// With `ln` (Lanes, hd.h) this thread takes only candidates ln.lane, ln.lane + ln.count, ...
+// of each range: its share of a walk split over ln.count threads, in the same order.
 template <class F>
 BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
-                                         F&& f) {
+                                         F&& f, Lanes ln = {}) {
   const std::uint32_t* cell_start = g.cell_start + (part == NeighbourPart::boundary ? g.n_cells : 0u);
   const int cx = cell_coord(x.x, g.origin.x, g.inv_cell.x, g.nx);
   const int cy = cell_coord(x.y, g.origin.y, g.inv_cell.y, g.ny);
@@ -203,7 +205,7 @@ BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, 
         }
         const std::uint32_t begin = cell_start[row + x0];
         const std::uint32_t end = cell_start[row + x1 + 1];
-        for (std::uint32_t j = begin; j < end; ++j) {
+        for (std::uint32_t j = begin + std::uint32_t(ln.lane); j < end; j += std::uint32_t(ln.count)) {
           const Real4 pj = positions[j];
           Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
           if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
@@ -267,16 +269,17 @@ inline constexpr int kNeighbourBatchThreads = 128;
 
 // Calls f(j, r_ij, r2) for every particle j of one part with 1e-18 <= |r_ij|^2 <= (2h)^2, in
 // the same order on both backends: directly, or batched in CUDA kernels when
-// BREACH_CUDA_NEIGHBOUR_BATCH > 0.
+// BREACH_CUDA_NEIGHBOUR_BATCH > 0 (whole walks only: the batch takes no lanes).
 template <class F>
 BREACH_HD void for_each_neighbour_in(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
-                                     F&& f) {
+                                     F&& f, Lanes ln = {}) {
 #if defined(__CUDA_ARCH__) && BREACH_CUDA_NEIGHBOUR_BATCH > 0
+  (void)ln;
   __shared__ std::uint32_t batch[BREACH_CUDA_NEIGHBOUR_BATCH * kNeighbourBatchThreads];
   for_each_neighbour_batched<BREACH_CUDA_NEIGHBOUR_BATCH>(g, part, positions, x, batch + threadIdx.x,
                                                           kNeighbourBatchThreads, f);
 #else
-  for_each_neighbour_direct(g, part, positions, x, f);
+  for_each_neighbour_direct(g, part, positions, x, f, ln);
 #endif
 }
 

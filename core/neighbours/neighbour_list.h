@@ -74,11 +74,11 @@ struct BuildNeighbourList {
 }  // namespace passes
 
 // Calls f(j, r_ij, r2) for the neighbours of sorted particle i (at position x) in one part,
-// exactly as for_each_neighbour_in(g, part, positions, x, f) would, through the list when
-// there is one for i.
+// exactly as for_each_neighbour_in(g, part, positions, x, f, ln) would, through the list when
+// there is one for i (lane ln.lane of ln.count takes every ln.count-th entry).
 template <class F>
 BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView& nl, int i, NeighbourPart part,
-                                     const Real4* positions, Vec3 x, F&& f) {
+                                     const Real4* positions, Vec3 x, F&& f, Lanes ln = {}) {
   if (nl.index) {
     const std::uint32_t c = nl.count[i];
     if (c != kListOverflow) {
@@ -86,7 +86,7 @@ BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView&
       const std::uint32_t k0 = part == NeighbourPart::fluid ? 0u : n_fluid;
       const std::uint32_t k1 = part == NeighbourPart::fluid ? n_fluid : n_total;
       const bool periodic = g.periodic_x | g.periodic_y | g.periodic_z;
-      for (std::uint32_t k = k0; k < k1; ++k) {
+      for (std::uint32_t k = k0 + std::uint32_t(ln.lane); k < k1; k += std::uint32_t(ln.count)) {
         const int j = static_cast<int>(nl.index[std::size_t(k) * nl.stride + std::uint32_t(i)]);
         const Real4 pj = positions[j];
         Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
@@ -97,7 +97,7 @@ BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView&
       return;
     }
   }
-  for_each_neighbour_in(g, part, positions, x, f);
+  for_each_neighbour_in(g, part, positions, x, f, ln);
 }
 
 }  // namespace breach

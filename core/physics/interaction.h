@@ -197,16 +197,19 @@ struct ForcePass {
   real* nu_pair_max;     // out, non-Newtonian FDA route: max_j of the pair's kinematic viscosity
   Real4* body_force;     // out (force probe only): this fluid particle's acceleration from the body's particles
 
-  BREACH_HD void operator()(int i) const {
+  // ln: this thread's share of particle i's walk (Lanes, hd.h); lane 0 writes the results.
+  BREACH_HD void operator()(int i, Lanes ln = {}) const {
     const Real4 pi4 = pos[i];
     const code_t ci = code_of(pi4);
     if (ci == kOut) {
+      if (ln.lane != 0) return;
       ace_drho[i] = Real4{0, 0, 0, 0};
       visc_dt[i] = 0;
       return;
     }
     const bool fluid_i = is_fluid(ci);
     if (!fluid_i && !boundary_walks(p, i)) {
+      if (ln.lane != 0) return;
       ace_drho[i] = Real4{0, 0, 0, 0};
       visc_dt[i] = 0;
       if (p.force_code != code_t(-2)) body_force[i] = Real4{0, 0, 0, 0};
@@ -372,8 +375,29 @@ struct ForcePass {
     };
     // Fluid neighbours for everyone; boundary neighbours only for fluid particles (a
     // boundary particle never interacts with another boundary particle).
-    for_each_neighbour_of(p.grid, p.nl, i, NeighbourPart::fluid, pos, xi, pair);
-    if (fluid_i) for_each_neighbour_of(p.grid, p.nl, i, NeighbourPart::boundary, pos, xi, pair);
+    for_each_neighbour_of(p.grid, p.nl, i, NeighbourPart::fluid, pos, xi, pair, ln);
+    if (fluid_i) for_each_neighbour_of(p.grid, p.nl, i, NeighbourPart::boundary, pos, xi, pair, ln);
+    if (ln.count > 1) {  // the lanes' partial sums (same arithmetic, another summation order)
+      acc = Vec3{lane_sum(acc.x, ln), lane_sum(acc.y, ln), lane_sum(acc.z, ln)};
+      drho = lane_sum(drho, ln);
+      visc_max = lane_max(visc_max, ln);
+      if constexpr (Ddt != DensityDiffusionKind::none) {
+        ddt = lane_sum(ddt, ln);
+        boundary_nb = lane_any(boundary_nb, ln);
+      }
+      if constexpr (Visc == ViscosityKind::non_newtonian) nu_pair = lane_max(nu_pair, ln);
+      if constexpr (Extras) {
+        grad_c = Vec3{lane_sum(grad_c.x, ln), lane_sum(grad_c.y, ln), lane_sum(grad_c.z, ln)};
+        div_r = lane_sum(div_r, ln);
+        shift_off = lane_any(shift_off, ln);
+        acc_body = Vec3{lane_sum(acc_body.x, ln), lane_sum(acc_body.y, ln), lane_sum(acc_body.z, ln)};
+        acc_visc = Vec3{lane_sum(acc_visc.x, ln), lane_sum(acc_visc.y, ln), lane_sum(acc_visc.z, ln)};
+        acc_visc_body =
+            Vec3{lane_sum(acc_visc_body.x, ln), lane_sum(acc_visc_body.y, ln), lane_sum(acc_visc_body.z, ln)};
+        visc_moment = lane_sum(visc_moment, ln);
+      }
+      if (ln.lane != 0) return;
+    }
 
     if constexpr (Ddt != DensityDiffusionKind::none) {
       const bool cancel = Ddt != DensityDiffusionKind::fourtakas_full && boundary_nb &&
@@ -411,12 +435,14 @@ struct PressurePass {
 // 2 v_wall - v_i, or with `wall_offset` Morris et al.'s distance-weighted mirror); with
 // `wall_velocity` (the module's viscous velocity field, or null) a boundary neighbour's
 // velocity is read from there. Row-major: g[3 a + b] = d v_a / d x_b. With `moment` non-null
-// it also returns -sum_j V_j f_ij r_ij^2 (dim times the gradient's kernel moment).
+// it also returns -sum_j V_j f_ij r_ij^2 (dim times the gradient's kernel moment). With
+// `ln` this thread walks its share (Lanes, core/exec/hd.h) and every lane gets the whole sums.
 template <class Kernel>
 BREACH_HD void velocity_gradient(const GridView& grid, const NeighbourListView& nl, int i, const Kernel& kernel,
                                  real mass_fluid, real mass_bound, const Real4* pos, const Real4* vel_rho, Vec3 xi,
                                  Vec3 vi, bool mirror, const Real4* wall_velocity, real g[9],
-                                 const Real4* wall_offset = nullptr, real wall_d_min = 0, real* moment = nullptr) {
+                                 const Real4* wall_offset = nullptr, real wall_d_min = 0, real* moment = nullptr,
+                                 Lanes ln = {}) {
   real gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
   real m_sum = 0;
   auto term = [&](int j, Vec3 r, real r2) {
@@ -434,8 +460,14 @@ BREACH_HD void velocity_gradient(const GridView& grid, const NeighbourListView& 
     gyx += vol * vji.y * gw.x; gyy += vol * vji.y * gw.y; gyz += vol * vji.y * gw.z;
     gzx += vol * vji.z * gw.x; gzy += vol * vji.z * gw.y; gzz += vol * vji.z * gw.z;
   };
-  for_each_neighbour_of(grid, nl, i, NeighbourPart::fluid, pos, xi, term);
-  for_each_neighbour_of(grid, nl, i, NeighbourPart::boundary, pos, xi, term);
+  for_each_neighbour_of(grid, nl, i, NeighbourPart::fluid, pos, xi, term, ln);
+  for_each_neighbour_of(grid, nl, i, NeighbourPart::boundary, pos, xi, term, ln);
+  if (ln.count > 1) {
+    gxx = lane_sum(gxx, ln); gxy = lane_sum(gxy, ln); gxz = lane_sum(gxz, ln);
+    gyx = lane_sum(gyx, ln); gyy = lane_sum(gyy, ln); gyz = lane_sum(gyz, ln);
+    gzx = lane_sum(gzx, ln); gzy = lane_sum(gzy, ln); gzz = lane_sum(gzz, ln);
+    if (moment) m_sum = lane_sum(m_sum, ln);
+  }
   if (moment) *moment = m_sum;
   g[0] = gxx; g[1] = gxy; g[2] = gxz;
   g[3] = gyx; g[4] = gyy; g[5] = gyz;
@@ -466,12 +498,14 @@ struct StrainRatePass {
   int moments = 0;                       // physics.viscous_moments = "normalised"
   real inv_dim = real(1) / real(3);
 
-  BREACH_HD void operator()(int i) const {
+  // ln: this thread's share of the walk (Lanes, core/exec/hd.h); lane 0 writes.
+  BREACH_HD void operator()(int i, Lanes ln = {}) const {
     const Real4 pi4 = pos[i];
     const code_t ci = code_of(pi4);
     // Wall particles get their own rate, viscosity and stress when their module gives them
     // the flow's velocity (mDBC, ghost: no mirror); DBC walls (mirror) carry none.
     if (ci == kOut || (!is_fluid(ci) && mirror)) {
+      if (ln.lane != 0) return;
       nu[i] = 0;
       rate[i] = 0;
       if (constitutive) stress[i] = SymTensor{};
@@ -483,7 +517,8 @@ struct StrainRatePass {
     const Vec3 vi = (!is_fluid(ci) && wall_velocity) ? xyz(wall_velocity[i]) : xyz(vi4);
     real gv[9], moment = 0;
     velocity_gradient(grid, nl, i, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi, mirror != 0, wall_velocity, gv,
-                      wall_offset, wall_d_min, moments ? &moment : nullptr);
+                      wall_offset, wall_d_min, moments ? &moment : nullptr, ln);
+    if (ln.lane != 0) return;
     if (moments) {
       const real c = kernel_moment_factor(moment * inv_dim);
       for (real& x : gv) x *= c;
@@ -521,17 +556,20 @@ struct SpsPass {
   SymTensor* sps;
   const Real4* wall_velocity = nullptr;  // the viscous velocity field of the boundary module, or null
 
-  BREACH_HD void operator()(int i) const {
+  // ln: this thread's share of the walk (Lanes, core/exec/hd.h); lane 0 writes.
+  BREACH_HD void operator()(int i, Lanes ln = {}) const {
     const Real4 pi4 = pos[i];
     if (!is_fluid(code_of(pi4))) {
-      sps[i] = SymTensor{};
+      if (ln.lane == 0) sps[i] = SymTensor{};
       return;
     }
     const Real4 vi4 = vel_rho[i];
     const Vec3 vi = xyz(vi4);
     // grad v, as sum_j V_j (v_j - v_i) (x) grad W_ij (boundary neighbours at their own velocity)
     real gv[9];
-    velocity_gradient(grid, nl, i, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi, false, wall_velocity, gv);
+    velocity_gradient(grid, nl, i, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi, false, wall_velocity, gv,
+                      nullptr, 0, nullptr, ln);
+    if (ln.lane != 0) return;
     const real gxx = gv[0], gxy = gv[1], gxz = gv[2], gyx = gv[3], gyy = gv[4], gyz = gv[5], gzx = gv[6],
                gzy = gv[7], gzz = gv[8];
     const real sxx = gxx, syy = gyy, szz = gzz;

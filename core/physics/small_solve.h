@@ -142,6 +142,18 @@ struct CorrectedSystem {
     }
   }
 
+  // The sums of a walk split over lanes (Lanes, hd.h): every lane gets the whole sums.
+  BREACH_HD void lane_reduce(const Lanes& ln) {
+    if (ln.count <= 1) return;
+#pragma unroll
+    for (int row = 0; row < 4; ++row) {
+#pragma unroll
+      for (int col = 0; col < 4; ++col) a[row][col] = lane_sum(a[row][col], ln);
+#pragma unroll
+      for (int k = 0; k < K; ++k) b[row][k] = lane_sum(b[row][k], ln);
+    }
+  }
+
   // The condition number of the matrix made dimensionless with the length h (the gradient
   // rows times h, the position columns over h; determinant unchanged): 1 for a full support.
   BREACH_HD real condition(real h) const {

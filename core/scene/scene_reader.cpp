@@ -429,7 +429,7 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   if (!r.t) fail(nullptr, "run", "missing required table [run] (with dp and t_end)");
   check_keys(r, {"dp", "t_end", "dt_fixed", "coef_dt_min", "max_steps", "backend", "density_band",
                  "max_out_fraction", "dt_collapse_steps", "checkpoint_interval", "neighbour_list", "cell_reach",
-                 "cell_cull", "position_update"});
+                 "cell_cull", "position_update", "cuda_lanes"});
   run.dp = req_number(r, "dp", Range::positive, "m");
   run.t_end = req_number(r, "t_end", Range::positive, "s");
   run.dt_fixed = opt_number(r, "dt_fixed", Range::positive, "s");
@@ -442,6 +442,10 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   run.neighbour_list = opt_choice(r, "neighbour_list", lists).value_or("auto");
   static const Choices<const char*> culls{{"on", "on"}, {"off", "off"}};
   run.cell_cull = opt_choice(r, "cell_cull", culls).value_or("off");
+  run.cuda_lanes = static_cast<int>(opt_integer(r, "cuda_lanes", 0, 32).value_or(0));
+  if (run.cuda_lanes & (run.cuda_lanes - 1))
+    fail(r.get("cuda_lanes"), r.key("cuda_lanes"),
+         fmt::format("expected 0 (auto) or a power of two up to 32 (1, 2, 4, 8, 16, 32), got {}", run.cuda_lanes));
   static const Choices<const char*> updates{{"compensated", "compensated"}, {"plain", "plain"}};
   run.position_update = opt_choice(r, "position_update", updates).value_or("compensated");
   run.density_band = opt_number(r, "density_band", Range::positive, "").value_or(run.density_band);

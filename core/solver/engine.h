@@ -136,6 +136,9 @@ class Engine final : public EngineBase {
 
   Engine(const SolverSetup& s, const ParticleSet& ps) : s_(s), n_(ps.size()) {
     use_list_ = uses_neighbour_list(s_, Exec::neighbour_list_default);
+    force_lanes_ = breach::force_lanes(s_.cuda_lanes, std::int64_t(ps.n_fluid), Exec::resident_threads());
+    boundary_lanes_ =
+        breach::force_lanes(s_.cuda_lanes, std::int64_t(ps.n_wall + ps.n_body), Exec::resident_threads(), 3);
     cells_.reset(s_.domain, s_.support, n_, s_.cell_reach > 0 ? s_.cell_reach : Exec::cell_reach,
                  grid_skin(s_, use_list_), s_.cell_cull);
     if (use_list_) {
@@ -475,6 +478,7 @@ class Engine final : public EngineBase {
   }
   // Particles whose candidates overflowed the list's capacity (they use the cell grid).
   bool neighbour_list_on() const override { return use_list_; }
+  int force_lanes() const override { return force_lanes_; }
   std::int64_t list_overflows() override {
     if (!use_list_) return 0;
     const auto c = nl_count_.download();
@@ -492,7 +496,7 @@ class Engine final : public EngineBase {
   // The no-penetration clamp after a position update (mDBC, ghost; physics.wall_contact).
   void wall_contact(const StepCoefficients& c) {
     if (!contact_count_.size()) return;
-    Exec::for_each(n_, WallContactPass{grid(), real(s_.wall_contact_distance), real(s_.dp), c.bodies, ghost_.data(),
+    Exec::for_each_lanes(n_, force_lanes_, WallContactPass{grid(), real(s_.wall_contact_distance), real(s_.dp), c.bodies, ghost_.data(),
                                        pos_.data(), vel_rho_.data(),
                                        vel_rho_prev_.size() ? vel_rho_prev_.data() : nullptr,
                                        contact_count_.data()});
@@ -575,12 +579,12 @@ class Engine final : public EngineBase {
         bk.delta[b] = Vec3{0, 0, 0};
       }
       if (prep == BoundaryPrepareKind::ghost_nodes)
-        Exec::for_each(n_, MdbcPass<Kernel>{grid(), k, real(s_.mass_fluid), real(s_.rho0), s_.dim,
+        Exec::for_each_lanes(n_, boundary_lanes_, MdbcPass<Kernel>{grid(), k, real(s_.mass_fluid), real(s_.rho0), s_.dim,
                                             boundary_->options().slip, bk, pos_.data(), ghost_.data(),
                                             vel_rho_.data(), viscous_vel_.size() ? viscous_vel_.data() : nullptr,
                                             real(boundary_->options().condition_max)});
       else  // ghost_particles; wall accelerations 0: Breach's motions are piecewise-constant velocities
-        Exec::for_each(n_, GhostPass<Kernel>{grid(), k, eos_(), real(s_.mass_fluid), s_.dim,
+        Exec::for_each_lanes(n_, boundary_lanes_, GhostPass<Kernel>{grid(), k, eos_(), real(s_.mass_fluid), s_.dim,
                                              Vec3{real(s_.gravity[0]), real(s_.gravity[1]), real(s_.gravity[2])},
                                              bk, BodyAccelerations{}, pos_.data(), ghost_.data(), vel_rho_.data(),
                                              viscous_vel_.size() ? viscous_vel_.data() : nullptr,
@@ -619,7 +623,7 @@ class Engine final : public EngineBase {
       if (f.p.shift || f.p.force_code != code_t(-2) || f.p.viscous_moments)
         throw std::logic_error("ForcePass without extras was picked for a scene that needs them");
     }
-    Exec::for_each_dynamic(e.n_, f);
+    Exec::for_each_lanes(e.n_, e.force_lanes_, f);
   }
 
   // Whether the force pass must carry shifting's sums, the force probe or the viscous
@@ -759,6 +763,8 @@ class Engine final : public EngineBase {
   Buffer<Exec, real> press_, visc_dt_, nu_, rate_, limits_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_, nl_index_, nl_count_;
   bool use_list_ = false;
+  int force_lanes_ = 1;  // threads per particle in the force pass (force_lanes, setup.h)
+  int boundary_lanes_ = 1;  // and in the boundary module's pass (MdbcPass, GhostPass): walkers are wall particles
   bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)
   bool corrector_pass_ = false;  // the next force pass is the Symplectic corrector's
   Buffer<Exec, Real4> shift_, pos_carry_;
@@ -782,7 +788,7 @@ struct StrainRateLauncher {
     p.wall_d_min = real(0.5 * e.s_.dp);
     p.moments = e.s_.viscous_moments ? 1 : 0;
     p.inv_dim = real(1.0 / e.s_.dim);
-    Exec::for_each_dynamic(e.n_, p);
+    Exec::for_each_lanes(e.n_, e.force_lanes_, p);
   }
 };
 template <class Exec, class Kernel>
@@ -791,7 +797,7 @@ struct SpsPassLauncher {
     SpsPass<Kernel> p{e.grid(), e.neighbour_list(), k, real(e.s_.mass_fluid), real(e.s_.mass_bound), smag, blin,
                       e.pos_.data(), e.vel_rho_.data(), e.sps_.data(),
                       e.viscous_vel_.size() ? e.viscous_vel_.data() : nullptr};
-    Exec::for_each_dynamic(e.n_, p);
+    Exec::for_each_lanes(e.n_, e.force_lanes_, p);
   }
 };
 }  // namespace passes

@@ -53,6 +53,8 @@ class EngineBase {
   // its capacity in the last build (they fall back to the cell-grid query: correct, slower).
   virtual bool neighbour_list_on() const = 0;
   virtual std::int64_t list_overflows() = 0;
+  // Threads per particle in the force pass (run.cuda_lanes; 1 on the CPU).
+  virtual int force_lanes() const { return 1; }
   // Times the wall-contact clamp moved a fluid particle (boundaries/contact/wall_contact.h).
   virtual std::int64_t wall_contacts() { return 0; }
   // Checkpoints: the whole state, and a restore that continues bit for bit.

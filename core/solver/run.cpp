@@ -244,6 +244,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   if (opt.resume) j["resumed_from_time_s"] = resume_time;
   j["active_effects"] = setup.active_effects();
   j["bytes_per_particle"] = engine->bytes_per_particle();
+  j["force_pass_lanes"] = engine->force_lanes();
   if (engine->neighbour_list_on()) {
     // Particles beyond the list's capacity take the cell-grid query (correct but slower);
     // counted over the last step's list.

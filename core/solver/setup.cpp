@@ -203,6 +203,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.dt_collapse_steps = scene.run.dt_collapse_steps;
   s.cell_reach = scene.run.cell_reach;
   s.cell_cull = scene.run.cell_cull == "on";
+  s.cuda_lanes = scene.run.cuda_lanes;
   s.compensated_positions = scene.run.position_update == "compensated";
   s.neighbour_list = scene.run.neighbour_list == "on"    ? NeighbourListMode::on
                      : scene.run.neighbour_list == "off" ? NeighbourListMode::off

@@ -88,6 +88,9 @@ struct SolverSetup {
   // the whole block. The same pairs in the same order either way. Off by default: on the
   // CPU it was measured slower (tests/benchmarks/README.md); not yet measured on a GPU.
   bool cell_cull = false;
+  // Threads per particle in the CUDA force pass (Lanes, core/exec/hd.h); 0: auto
+  // (force_lanes). The CPU always uses one.
+  int cuda_lanes = 0;
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
   // add_compensated); false: plain float32 additions.
@@ -120,6 +123,24 @@ void compress_hydrostatic(const SolverSetup& s, const ParticleSet& particles, st
 
 // More than one neighbour walk per force evaluation: the strain-rate pass of a non-Newtonian
 // fluid or the SPS pass, then the force pass (where a list is walked again, not rebuilt).
+// Threads per particle in a neighbour pass (Lanes, core/exec/hd.h): `requested`
+// (run.cuda_lanes) when > 0; else (auto) the most lanes, up to 4, that keep the walking
+// particles' threads (`walkers` x lanes) within `waves` x `resident`, the device's resident
+// threads (0 on the CPU: one lane). The force pass (walkers: fluid particles) takes 4 waves,
+// the boundary module's pass (walkers: wall particles, each walking only the fluid around its
+// node) 3. Measured on an H100 (tests/benchmarks/README.md, session 19): the force pass is
+// fastest with 4 lanes for 58 k fluid particles (8 is slower: each lane walks every cell
+// row), 2-4 for 144 k and 1 for 760 k; the module's pass with 267 k wall particles was
+// slower with 2 lanes than with 1 (the mDBC case at 1 M, 4.31 against 4.21 ms per step) and
+// with 160 k faster (the 300 k water gate, 0.728 against 0.755 of base's time per step).
+inline int force_lanes(int requested, std::int64_t walkers, std::int64_t resident, int waves = 4) {
+  if (resident <= 0) return 1;
+  if (requested > 0) return requested;
+  int lanes = 1;
+  while (lanes < 4 && walkers * (2 * lanes) <= std::int64_t(waves) * resident) lanes *= 2;
+  return lanes;
+}
+
 inline bool several_neighbour_walks(const SolverSetup& s) {
   return s.non_newtonian || s.viscosity == ViscosityKind::laminar_sps;
 }

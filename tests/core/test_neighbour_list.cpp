@@ -119,5 +119,22 @@ TEST(NeighbourList, AutoListsOnlyForSeveralWalks) {
   EXPECT_TRUE(uses_neighbour_list(setup("gate3d_water.toml", {"run.neighbour_list=on"}), false));
 }
 
+// The passes' lanes (Lanes, core/exec/hd.h): auto takes the most lanes, up to 4, that keep
+// the walkers' threads within 4 x the device's resident threads; the CPU (0 resident) one.
+TEST(ForceLanes, AutoKeepsTheThreadsWithinFourTimesTheDevice) {
+  const std::int64_t h100 = 132 * 1024;          // 135,168 resident threads
+  EXPECT_EQ(force_lanes(0, 58320, h100), 4);     // the DualSPHysics case at 107 k: its fluid
+  EXPECT_EQ(force_lanes(0, 143748, h100), 2);    // the Carbopol gate at 300 k
+  EXPECT_EQ(force_lanes(0, 760410, h100), 1);    // the DualSPHysics case at 1 M
+  EXPECT_EQ(force_lanes(0, 3000, h100), 4);      // capped
+  EXPECT_EQ(force_lanes(8, 760410, h100), 8);    // run.cuda_lanes wins on a GPU
+  EXPECT_EQ(force_lanes(4, 58320, 0), 1);        // and the CPU always walks whole
+  // The boundary module's pass (3 waves): wall particles of the DualSPHysics case at 107 k,
+  // of the 300 k gates and of the DualSPHysics case at 1 M.
+  EXPECT_EQ(force_lanes(0, 49610, h100, 3), 4);
+  EXPECT_EQ(force_lanes(0, 160130, h100, 3), 2);
+  EXPECT_EQ(force_lanes(0, 266716, h100, 3), 1);
+}
+
 }  // namespace
 }  // namespace breach

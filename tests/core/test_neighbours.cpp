@@ -113,6 +113,30 @@ void check_against_brute_force(const Case& c) {
                      "batch of 16");
       same_as_direct([&](auto f) { for_each_neighbour_batched<64>(g, part, sorted.data(), xyz(sorted[i]), batch, 2, f); },
                      "batch of 64");
+      // A walk split over lanes (Lanes, hd.h; the CUDA force pass of small scenes): every
+      // lane's calls are a subsequence of the direct walk's, and together they are all of
+      // them, each once.
+      for (int count : {2, 4, 8}) {
+        std::vector<int> seen(direct.size(), 0);
+        for (int lane = 0; lane < count; ++lane) {
+          Lanes ln;
+          ln.lane = lane;
+          ln.count = count;
+          std::size_t at = 0;
+          for_each_neighbour_direct(
+              g, part, sorted.data(), xyz(sorted[i]),
+              [&](int j, Vec3 r, real r2) {
+                while (at < direct.size() && direct[at].j != j) ++at;
+                ASSERT_LT(at, direct.size()) << "lane " << lane << " of " << count << ": call out of order";
+                EXPECT_EQ(direct[at].r2, r2);
+                EXPECT_EQ(direct[at].r.z, r.z);
+                ++seen[at++];
+              },
+              ln);
+        }
+        for (std::size_t k = 0; k < direct.size(); ++k)
+          ASSERT_EQ(seen[k], 1) << count << " lanes, neighbour " << direct[k].j << " of particle " << i;
+      }
     }
     pairs += long(found.size());
   }
