@@ -136,7 +136,7 @@ struct GhostPass {
       a_wall = accelerations.value[c - kBodyBase];
     }
     const Real4 g4 = ghost[i];
-    if (g4.x == real(0) && g4.y == real(0) && g4.z == real(0)) {  // no wetted surface
+    if (!has_ghost_node(g4)) {  // no wetted surface
       if (ln.lane == 0) plain(i, v_wall);
       return;
     }

@@ -52,6 +52,10 @@ BREACH_HD real norm2(Vec3 a) { return dot(a, a); }
 BREACH_HD real rmax(real a, real b) { return a > b ? a : b; }
 BREACH_HD real rmin(real a, real b) { return a < b ? a : b; }
 
+// Whether a boundary particle's ghost offset g_b (xyz; boundaries/normals) names a ghost
+// node: g_b = 0 marks a particle with no wetted wall surface, which keeps its DBC state.
+BREACH_HD bool has_ghost_node(const Real4& g) { return g.x != real(0) || g.y != real(0) || g.z != real(0); }
+
 // One particle's neighbour walk shared by `count` adjacent threads of a warp (CUDA kernels
 // launched with Exec::for_each_lanes; always one lane on the CPU). Lane k takes the
 // candidates k, k + count, k + 2 count, ... of every candidate range, so the lanes together

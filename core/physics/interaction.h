@@ -90,8 +90,7 @@ struct InteractionParams {
 BREACH_HD bool boundary_walks(const InteractionParams& p, int i) {
   if (!p.rule.boundary_continuity) return false;
   if (!p.boundary_node) return true;
-  const Real4 g = p.boundary_node[i];
-  return g.x == real(0) && g.y == real(0) && g.z == real(0);
+  return !has_ghost_node(p.boundary_node[i]);
 }
 
 // The mirror of a wall velocity for the viscous terms, v_i - v_b = beta (v_i - v_wall).
@@ -164,7 +163,10 @@ BREACH_HD real pair_shear_rate(Vec3 vij, Vec3 r, real r2) {
 // SM, 64 registers with 24 B of spills, against 7 blocks, 72 registers and none. On an H100
 // in one call (two rounds, validation/results/gpu-h100-2026-12-21-s18/ call 6): dsph_1m 5.07
 // ms per step against 5.29, water_gate_300k_mdbc 2.51 against 2.60, dsph_107k 1.03 against
-// 1.00 (the small case loses 2.5 %). 0 keeps the default bound.
+// 1.00 (the small case loses 2.5 %). 0 keeps the default bound. Those register counts are
+// session 18's; since session 19 the lean pass (Extras = false, below) with fast arithmetic
+// (CMake BREACH_CUDA_FAST_ARITHMETIC) takes 56-64 registers with artificial viscosity and
+// 64-96 with the viscous laws, none spilling (`nvcc -Xptxas -v`, sm_90, both kernels).
 #ifndef BREACH_CUDA_MIN_BLOCKS_ARTIFICIAL
 #define BREACH_CUDA_MIN_BLOCKS_ARTIFICIAL 8
 #endif

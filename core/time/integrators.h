@@ -174,8 +174,7 @@ struct SymplecticPredictor {
     if (code == kOut) return;
     if (keep_boundary && !is_fluid(code)) {
       if (!keep_nodes) return;
-      const Real4 g = keep_nodes[i];
-      if (g.x != real(0) || g.y != real(0) || g.z != real(0)) return;
+      if (has_ghost_node(keep_nodes[i])) return;
     }
     const Real4 v0 = vel_rho0[i];
     const Real4 a = ace_drho[i];
