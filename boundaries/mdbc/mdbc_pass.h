@@ -91,7 +91,7 @@ struct MdbcPass {
     }, ln);
     if (ln.count > 1) {
       sys.lane_reduce(ln);
-      vsum = Vec3{lane_sum(vsum.x, ln), lane_sum(vsum.y, ln), lane_sum(vsum.z, ln)};
+      vsum = lane_sum(vsum, ln);
       if (ln.lane != 0) return;
     }
     const real shepard = sys.shepard();

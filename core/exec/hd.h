@@ -92,6 +92,7 @@ struct LaneMin {
   BREACH_HD T operator()(T a, T b) const { return b < a ? b : a; }
 };
 BREACH_HD real lane_sum(real v, const Lanes& l) { return lane_fold(v, l, LaneAdd{}); }
+BREACH_HD Vec3 lane_sum(Vec3 v, const Lanes& l) { return Vec3{lane_sum(v.x, l), lane_sum(v.y, l), lane_sum(v.z, l)}; }
 BREACH_HD real lane_max(real v, const Lanes& l) { return lane_fold(v, l, LaneMax{}); }
 BREACH_HD real lane_min(real v, const Lanes& l) { return lane_fold(v, l, LaneMin{}); }
 BREACH_HD int lane_min(int v, const Lanes& l) { return lane_fold(v, l, LaneMin{}); }

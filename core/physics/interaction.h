@@ -380,7 +380,7 @@ struct ForcePass {
     for_each_neighbour_of(p.grid, p.nl, i, NeighbourPart::fluid, pos, xi, pair, ln);
     if (fluid_i) for_each_neighbour_of(p.grid, p.nl, i, NeighbourPart::boundary, pos, xi, pair, ln);
     if (ln.count > 1) {  // the lanes' partial sums (same arithmetic, another summation order)
-      acc = Vec3{lane_sum(acc.x, ln), lane_sum(acc.y, ln), lane_sum(acc.z, ln)};
+      acc = lane_sum(acc, ln);
       drho = lane_sum(drho, ln);
       visc_max = lane_max(visc_max, ln);
       if constexpr (Ddt != DensityDiffusionKind::none) {
@@ -389,13 +389,12 @@ struct ForcePass {
       }
       if constexpr (Visc == ViscosityKind::non_newtonian) nu_pair = lane_max(nu_pair, ln);
       if constexpr (Extras) {
-        grad_c = Vec3{lane_sum(grad_c.x, ln), lane_sum(grad_c.y, ln), lane_sum(grad_c.z, ln)};
+        grad_c = lane_sum(grad_c, ln);
         div_r = lane_sum(div_r, ln);
         shift_off = lane_any(shift_off, ln);
-        acc_body = Vec3{lane_sum(acc_body.x, ln), lane_sum(acc_body.y, ln), lane_sum(acc_body.z, ln)};
-        acc_visc = Vec3{lane_sum(acc_visc.x, ln), lane_sum(acc_visc.y, ln), lane_sum(acc_visc.z, ln)};
-        acc_visc_body =
-            Vec3{lane_sum(acc_visc_body.x, ln), lane_sum(acc_visc_body.y, ln), lane_sum(acc_visc_body.z, ln)};
+        acc_body = lane_sum(acc_body, ln);
+        acc_visc = lane_sum(acc_visc, ln);
+        acc_visc_body = lane_sum(acc_visc_body, ln);
         visc_moment = lane_sum(visc_moment, ln);
       }
       if (ln.lane != 0) return;
