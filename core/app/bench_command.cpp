@@ -151,7 +151,7 @@ int run_bench(const std::string& backend, long steps, long warmup, const std::st
     return 1;
   }
   out << "benchmark,particles,steps,wall_s,particle_steps_per_s,ms_per_step,bytes_per_particle,list_overflows,backend,"
-         "device,error\n";
+         "device,error,list_builds\n";
   fmt::print("{:<26} {:>10} {:>6} {:>9} {:>14} {:>9} {:>8}  {}\n", "benchmark", "particles", "steps", "wall s",
              "particle-st/s", "ms/step", "B/part", "device");
   int failures = 0;
@@ -168,6 +168,7 @@ int run_bench(const std::string& backend, long steps, long warmup, const std::st
       auto engine = make_engine(backend.empty() ? scene.run.backend : backend, setup, ps);
       for (long k = 0; k < warmup; ++k) engine->step();
       engine->time();  // every step ends with a host read (dt), so the device is idle here
+      const std::int64_t builds0 = engine->list_builds();
       const auto t0 = std::chrono::steady_clock::now();
       for (long k = 0; k < steps; ++k) engine->step();
       (void)engine->count_out();  // a device-to-host read: all timed work has finished
@@ -175,11 +176,13 @@ int run_bench(const std::string& backend, long steps, long warmup, const std::st
       const double pss = double(ps.size()) * double(steps) / wall;
       const double ms = 1000.0 * wall / double(steps);
       const std::int64_t over = engine->list_overflows();
-      fmt::print("{:<26} {:>10} {:>6} {:>9.3f} {:>14.4g} {:>9.3f} {:>8}  {} ({}){}\n", b.name, ps.size(), steps, wall,
+      const std::int64_t builds = engine->list_builds() - builds0;  // list builds in the timed steps
+      fmt::print("{:<26} {:>10} {:>6} {:>9.3f} {:>14.4g} {:>9.3f} {:>8}  {} ({}){}{}\n", b.name, ps.size(), steps, wall,
                  pss, ms, engine->bytes_per_particle(), engine->device_name(), engine->backend(),
-                 over > 0 ? fmt::format(", {} list overflows", over) : std::string());
-      out << fmt::format("{},{},{},{:.6f},{:.6g},{:.6f},{},{},{},\"{}\",\n", b.name, ps.size(), steps, wall, pss, ms,
-                         engine->bytes_per_particle(), over, engine->backend(), engine->device_name());
+                 over > 0 ? fmt::format(", {} list overflows", over) : std::string(),
+                 builds > 0 ? fmt::format(", {} list builds", builds) : std::string());
+      out << fmt::format("{},{},{},{:.6f},{:.6g},{:.6f},{},{},{},\"{}\",,{}\n", b.name, ps.size(), steps, wall, pss,
+                         ms, engine->bytes_per_particle(), over, engine->backend(), engine->device_name(), builds);
     } catch (const std::exception& e) {
       // One failing scene (a blow-up, a refused combination) is a row, not the end of the table.
       ++failures;
@@ -187,7 +190,7 @@ int run_bench(const std::string& backend, long steps, long warmup, const std::st
       for (auto& c : what)
         if (c == '"' || c == '\n') c = '\'';
       fmt::print("{:<26} error: {}\n", b.name, what);
-      out << fmt::format("{},,,,,,,,,,\"{}\"\n", b.name, what);
+      out << fmt::format("{},,,,,,,,,,\"{}\",\n", b.name, what);
     }
     out.flush();
   }

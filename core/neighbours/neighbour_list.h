@@ -17,6 +17,18 @@
 // inside the skin of 0.1 h (skin fraction 0.05 of 2h). tests/core/test_neighbour_list.cpp
 // checks bitwise equality with the cell query.
 //
+// Reuse (run.neighbour_list_steps > 1, with run.neighbour_list_skin): one list, and the sort
+// under it, may serve several steps. A pair within 2h now was within 2h + d_i + d_j at the
+// build, d the particles' displacements since, so the list stays complete while every
+// displacement is below (R - 2h) / 2 = skin h. The engine (engine.h, list_serves_next_step)
+// measures the largest displacement after each step (DriftTerms: minimum image; a particle
+// whose code changed, one that left the domain, counts as infinitely far) and rebuilds before
+// the next step unless it stays below that bound through the next step's passes (Symplectic:
+// the predictor's dt/2 v, and half a moving body's step). The cell grid under the list has
+// cells of R / reach, so a query from any point (the boundary modules' ghost nodes, probes)
+// still finds every particle within 2h of it. The pairs are those of the per-step query; the
+// summation order is the build's, so results agree with per-step lists to rounding.
+//
 // Layout: index[k * stride + i] is particle i's k-th candidate (consecutive threads read
 // consecutive words); count[i] packs the number of fluid candidates (low 16 bits) and the
 // total (high 16 bits), fluid first, then boundary candidates: for fluid particles always,

@@ -428,7 +428,8 @@ void Reader::read_domain(const Tbl& d, DomainSpec& dom) {
 void Reader::read_run(const Tbl& r, RunSpec& run) {
   if (!r.t) fail(nullptr, "run", "missing required table [run] (with dp and t_end)");
   check_keys(r, {"dp", "t_end", "dt_fixed", "coef_dt_min", "max_steps", "backend", "density_band",
-                 "max_out_fraction", "dt_collapse_steps", "checkpoint_interval", "neighbour_list", "cell_reach",
+                 "max_out_fraction", "dt_collapse_steps", "checkpoint_interval", "neighbour_list", "neighbour_list_skin",
+                 "neighbour_list_steps", "cell_reach",
                  "cell_cull", "position_update", "cuda_lanes"});
   run.dp = req_number(r, "dp", Range::positive, "m");
   run.t_end = req_number(r, "t_end", Range::positive, "s");
@@ -440,6 +441,11 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   run.backend = opt_choice(r, "backend", backends).value_or("auto");
   static const Choices<const char*> lists{{"auto", "auto"}, {"on", "on"}, {"off", "off"}};
   run.neighbour_list = opt_choice(r, "neighbour_list", lists).value_or("auto");
+  run.neighbour_list_skin = opt_number(r, "neighbour_list_skin", Range::positive, "").value_or(run.neighbour_list_skin);
+  if (run.neighbour_list_skin > 1)
+    fail(r.get("neighbour_list_skin"), r.key("neighbour_list_skin"),
+         fmt::format("expected a fraction of the support 2h in (0, 1], got {}", run.neighbour_list_skin));
+  run.neighbour_list_steps = opt_integer(r, "neighbour_list_steps", 1, 1000).value_or(run.neighbour_list_steps);
   static const Choices<const char*> culls{{"on", "on"}, {"off", "off"}};
   run.cell_cull = opt_choice(r, "cell_cull", culls).value_or("off");
   run.cuda_lanes = static_cast<int>(opt_integer(r, "cuda_lanes", 0, 32).value_or(0));

@@ -60,6 +60,28 @@ struct DtTerms {
   }
 };
 
+// How far the particles may have strayed from where the neighbour list was built
+// (neighbour_list.h, its drift check), in one reduction after a step: the largest
+// |x - x_build|^2 (minimum image on periodic axes; 3e38 for a particle whose code changed
+// since, one that left the domain) and the largest |v|^2 of fluid particles, whose next
+// predictor moves them by dt/2 v.
+struct DriftTerms {
+  static constexpr int K = 2;
+  GridView g;
+  const Real4* pos;
+  const Real4* pos_build;
+  const Real4* vel_rho;
+  BREACH_HD void operator()(int i, real* out) const {
+    const Real4 p = pos[i], b = pos_build[i];
+    Vec3 d = make_vec3(p.x - b.x, p.y - b.y, p.z - b.z);
+    if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
+    const real d2 = norm2(d);
+    out[0] = code_of(p) != code_of(b) ? real(3.0e38) : (d2 == d2 ? d2 : real(3.0e38));
+    const Real4 v = vel_rho[i];
+    out[1] = is_fluid(code_of(p)) ? v.x * v.x + v.y * v.y + v.z * v.z : real(0);
+  }
+};
+
 struct CountOut {
   const Real4* pos;
   std::int32_t* flag;
@@ -145,8 +167,9 @@ class Engine final : public EngineBase {
       list_capacity_ = neighbour_list_capacity(s_);
       nl_index_.resize(std::size_t(list_capacity_) * n_);
       nl_count_.resize(n_);
+      if (s_.list_steps > 1) pos_build_.resize(n_);
     }
-    limits_.resize(2 * passes::DtTerms::K);
+    limits_.resize(kLimitSlots);
     std::vector<Real4> pos(n_), vr(n_, Real4{0, 0, 0, real(s.rho0)});
     std::vector<std::uint32_t> id(n_);
     // The scene's positions, or (hydrostatic-compressed start) a compressed copy of them.
@@ -241,18 +264,18 @@ class Engine final : public EngineBase {
                     nl_index_.bytes() + nl_count_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
-                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes();
+                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes();
     return n_ ? b / n_ : 0;
   }
 
   StepReport step() override {
     StepReport r;
-    sort_particles();
+    if (!list_still_valid_) sort_particles();
+    real m[kLimitSlots];
     if (s_.integrator == IntegratorKind::verlet) {
       force_(*this);
       Exec::fill_bytes(limits_.data(), 0, limits_.bytes());
       dt_terms(0);
-      real m[passes::DtTerms::K];
       Exec::to_host(m, limits_.data(), sizeof(m));  // the step's one device-to-host read
       const double limit = dt_from(m, r);
       const double dt = s_.dt_fixed ? *s_.dt_fixed : limit;
@@ -267,6 +290,8 @@ class Engine final : public EngineBase {
                      ace_drho_.data(), shift_out(), shift_params(), carry()};
       Exec::for_each(n_, u);
       wall_contact(u.c);
+      if (drift_terms())  // Verlet's dt came before its update: a second, small read
+        Exec::to_host(m + kDriftSlot, limits_.data() + kDriftSlot, passes::DriftTerms::K * sizeof(real));
       r.dt = dt;
     } else {
       // dt was fixed by the last step, so the whole step is queued without a host read; the
@@ -294,7 +319,7 @@ class Engine final : public EngineBase {
       Exec::for_each(n_, SymplecticCorrector{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(),
                                              pos_.data(), vel_rho_.data(), shift_out(), shift_params(), carry()});
       wall_contact(c);
-      real m[2 * passes::DtTerms::K];
+      drift_terms();
       Exec::to_host(m, limits_.data(), sizeof(m));  // the step's one device-to-host read
       const double limit = std::min(dt_from(m, r), dt_from(m + passes::DtTerms::K, r));
       dt_next_ = s_.dt_fixed ? *s_.dt_fixed : limit;
@@ -302,6 +327,7 @@ class Engine final : public EngineBase {
     }
     t_ += r.dt;
     ++step_;
+    list_still_valid_ = list_serves_next_step(m + kDriftSlot);
     r.time = t_;
     r.step = step_;
     return r;
@@ -468,7 +494,50 @@ class Engine final : public EngineBase {
       const int boundary_pairs = s_.non_newtonian && !boundary_->pair_rule().wall_velocity_mirror;
       Exec::for_each(n_, passes::BuildNeighbourList{g, pos_.data(), nl_index_.data(), nl_count_.data(),
                                                     std::uint32_t(n_), list_capacity_, boundary_pairs});
+      list_boundary_pairs_ = boundary_pairs;
+      ++list_builds_;
+      list_age_ = 0;
+      if (s_.list_steps > 1) pos_build_.copy_from(pos_);
     }
+    list_still_valid_ = false;
+  }
+
+  // --- the list's reuse over several steps (run.neighbour_list_steps; neighbour_list.h) --
+  // The largest displacement a particle may have before the list (radius r_l = 2h (1 + skin))
+  // misses a pair: two particles that came within 2h moved together by at most r_l - 2h. The
+  // cell grid under it (cells of r_l / reach) holds any particle within 2h of a query point
+  // while it has moved less than r_l - 2h, so the module's and the probes' queries stay exact.
+  double list_drift_allowance() const {
+    const double r_list = s_.support * (1 + grid_skin(s_, true));
+    return 0.5 * (r_list - s_.support);
+  }
+  // After a step: the reduction of DriftTerms into the limits buffer (read with the limits).
+  bool drift_terms() {
+    if (!use_list_ || s_.list_steps <= 1) return false;
+    Exec::template max_reduce<passes::DriftTerms::K>(
+        n_, passes::DriftTerms{grid(), pos_.data(), pos_build_.data(), vel_rho_.data()}, limits_.data() + kDriftSlot);
+    return true;
+  }
+  // Whether the next step may keep this list (and skip the sort): it has served fewer than
+  // list_steps steps and no particle can move more than the allowance from its place at the
+  // build before the next rebuild's chance. Symplectic's passes see x^n and the predictor's
+  // x^n + dt/2 v^n (bodies: half their step's displacement); Verlet's pass sees x^n only.
+  // m: DriftTerms' maxima of the step just taken.
+  bool list_serves_next_step(const real* m) {
+    if (!use_list_) return false;
+    ++list_age_;
+    if (list_age_ >= s_.list_steps) return false;
+    if (!s_.list_drift_check) return true;
+    double reach = std::sqrt(double(m[0]));
+    if (s_.integrator != IntegratorKind::verlet) {
+      double body = 0;
+      if (s_.motion.size() > 0) {
+        const BodyKinematics k = s_.motion.over_step(t_, dt_next_);
+        for (int b = 0; b < k.n; ++b) body = std::max(body, double(std::sqrt(norm2(k.delta[b]))));
+      }
+      reach += std::max(0.5 * dt_next_ * std::sqrt(double(m[1])), 0.5 * body);
+    }
+    return reach <= list_drift_allowance();
   }
 
   // The step's neighbour list, or an empty view (every query through the cell grid).
@@ -485,6 +554,40 @@ class Engine final : public EngineBase {
     std::int64_t k = 0;
     for (auto x : c) k += x == kListOverflow;
     return k;
+  }
+  std::int64_t list_builds() const override { return use_list_ ? list_builds_ : 0; }
+
+  // Pairs within the support 2h now that the current list lacks (brute force over all
+  // pairs on the host: tests only). A fluid particle lists every neighbour; a wall particle
+  // its fluid neighbours (and its wall neighbours with boundary pairs). Particles that
+  // overflowed the list, and those that left the domain, are skipped.
+  std::int64_t list_missing_pairs() override {
+    if (!use_list_) return -1;
+    const auto pos = pos_.download();
+    const auto idx = nl_index_.download();
+    const auto cnt = nl_count_.download();
+    const GridView g = grid();
+    std::int64_t missing = 0;
+    std::vector<char> listed(n_, 0);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const code_t ci = code_of(pos[i]);
+      if (ci == kOut || cnt[i] == kListOverflow) continue;
+      const std::uint32_t n_fluid = cnt[i] & 0xFFFFu, n_total = cnt[i] >> 16;
+      for (std::uint32_t k = 0; k < n_total; ++k) listed[idx[std::size_t(k) * n_ + i]] = k < n_fluid ? 1 : 2;
+      for (std::size_t j = 0; j < n_; ++j) {
+        const code_t cj = code_of(pos[j]);
+        if (j == i || cj == kOut) continue;
+        const bool fluid_j = is_fluid(cj);
+        if (!fluid_j && !is_fluid(ci) && !list_boundary_pairs_) continue;
+        Vec3 d = make_vec3(pos[i].x - pos[j].x, pos[i].y - pos[j].y, pos[i].z - pos[j].z);
+        if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
+        const real r2 = norm2(d);
+        if (r2 > g.support2 || r2 < real(1e-18)) continue;
+        if (listed[j] != (fluid_j ? 1 : 2)) ++missing;
+      }
+      for (std::uint32_t k = 0; k < n_total; ++k) listed[idx[std::size_t(k) * n_ + i]] = 0;
+    }
+    return missing;
   }
 
   // Times the wall-contact clamp acted since this engine started (a resumed run counts from
@@ -763,6 +866,15 @@ class Engine final : public EngineBase {
   Buffer<Exec, real> press_, visc_dt_, nu_, rate_, limits_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_, nl_index_, nl_count_;
   bool use_list_ = false;
+  // The list's reuse (list_serves_next_step): the next step keeps the list and the sort.
+  bool list_still_valid_ = false;
+  int list_boundary_pairs_ = 0;
+  long list_age_ = 0;             // steps the current list has served
+  std::int64_t list_builds_ = 0;  // sorts with a list build since the engine started
+  Buffer<Exec, Real4> pos_build_;  // the positions at the build (list_steps > 1)
+  // limits_: the two force passes' DtTerms, then DriftTerms.
+  static constexpr int kDriftSlot = 2 * passes::DtTerms::K;
+  static constexpr int kLimitSlots = kDriftSlot + passes::DriftTerms::K;
   int force_lanes_ = 1;  // threads per particle in the force pass (force_lanes, setup.h)
   int boundary_lanes_ = 1;  // and in the boundary module's pass (MdbcPass, GhostPass): walkers are wall particles
   bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)

@@ -53,6 +53,10 @@ class EngineBase {
   // its capacity in the last build (they fall back to the cell-grid query: correct, slower).
   virtual bool neighbour_list_on() const = 0;
   virtual std::int64_t list_overflows() = 0;
+  // Sorts with a list build since the engine started (run.neighbour_list_steps > 1 lets one
+  // list serve several steps), and, for tests, the pairs within 2h the current list lacks.
+  virtual std::int64_t list_builds() const { return 0; }
+  virtual std::int64_t list_missing_pairs() { return -1; }
   // Threads per particle in the force pass (run.cuda_lanes; 1 on the CPU).
   virtual int force_lanes() const { return 1; }
   // Times the wall-contact clamp moved a fluid particle (boundaries/contact/wall_contact.h).

@@ -249,7 +249,14 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
     // Particles beyond the list's capacity take the cell-grid query (correct but slower);
     // counted over the last step's list.
     const std::int64_t over = engine->list_overflows();
-    j["neighbour_list"] = {{"on", true}, {"capacity", neighbour_list_capacity(setup)}, {"overflows_last_step", over}};
+    const std::int64_t builds = engine->list_builds();
+    j["neighbour_list"] = {{"on", true},
+                           {"capacity", neighbour_list_capacity(setup)},
+                           {"overflows_last_step", over},
+                           {"skin", grid_skin(setup, true)},
+                           {"max_steps_per_list", setup.list_steps},
+                           {"builds", builds},
+                           {"steps_per_build", builds > 0 ? double(engine->steps()) / double(builds) : 0.0}};
     if (over > 0 && !opt.quiet)
       fmt::print(stderr, "note: {} particles overflowed the neighbour list (capacity {}) in the last step\n", over,
                  neighbour_list_capacity(setup));

@@ -208,6 +208,8 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.neighbour_list = scene.run.neighbour_list == "on"    ? NeighbourListMode::on
                      : scene.run.neighbour_list == "off" ? NeighbourListMode::off
                                                          : NeighbourListMode::automatic;
+  s.list_skin = scene.run.neighbour_list_skin;
+  s.list_steps = scene.run.neighbour_list_steps;
   s.motion = ImposedMotion(scene.bodies);
   for (const auto& pr : scene.probes)
     if (pr.kind == ProbeKind::force)
@@ -306,6 +308,7 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
     }
   }
   if (list) b += 4 * std::size_t(neighbour_list_capacity(s)) + 4;  // candidates, counts
+  if (list && s.list_steps > 1) b += 16;  // the positions at the list's build (its drift check)
   return b;
 }
 

@@ -95,9 +95,15 @@ struct SolverSetup {
   // run.position_update: positions carry their rounding remainder (integrators.h,
   // add_compensated); false: plain float32 additions.
   bool compensated_positions = true;
-  // Extra cell edge as a fraction of 2h; < 0: 0.05 with the neighbour list (its skin), 0
-  // without. Tests set it to compare list and cell queries on the same grid.
+  // Extra cell edge as a fraction of 2h; < 0: list_skin with the neighbour list, 0 without.
+  // Tests set it to compare list and cell queries on the same grid.
   double grid_skin = -1;
+  // run.neighbour_list_skin and run.neighbour_list_steps (core/neighbours/neighbour_list.h):
+  // the list's radius is 2h (1 + list_skin); one list (and the sort under it) serves up to
+  // list_steps steps, and is rebuilt sooner when a particle may have moved list_skin h since.
+  double list_skin = 0.05;
+  long list_steps = 1;
+  bool list_drift_check = true;  // false only in the test that shows what the check prevents
   std::uint32_t list_capacity = 0;  // > 0: candidates per particle (tests of the overflow path)
 
   // Names of the active effects, for the run log and summary.json.
@@ -148,7 +154,9 @@ inline bool uses_neighbour_list(const SolverSetup& s, bool backend_default) {
   return s.neighbour_list == NeighbourListMode::on ||
          (s.neighbour_list == NeighbourListMode::automatic && backend_default && several_neighbour_walks(s));
 }
-inline double grid_skin(const SolverSetup& s, bool list) { return s.grid_skin >= 0 ? s.grid_skin : (list ? 0.05 : 0.0); }
+inline double grid_skin(const SolverSetup& s, bool list) {
+  return s.grid_skin >= 0 ? s.grid_skin : (list ? s.list_skin : 0.0);
+}
 // Candidates per particle the list holds: 1.4 x a full lattice neighbourhood of radius
 // 2h (1 + skin) (particles closer than dp after compression are rare; an overflowing
 // particle falls back to the cell grid), a multiple of 32.

@@ -99,6 +99,92 @@ TEST(NeighbourList, SymplecticAgreesWithTheCellQuery) {
   EXPECT_LE(max_dv, 1e-4 * vmax);
 }
 
+// One list serving several steps (run.neighbour_list_steps; neighbour_list.h): between builds
+// the particles are neither re-sorted nor re-listed, and the drift check rebuilds before any
+// particle could have moved the skin's half-width. The invariant is that the list holds every
+// pair within 2h at every step; the engine's brute-force count checks it after each step of a
+// 2D dam break in full flow (fronts at several m/s), and the same run without the drift check
+// shows that the count does see missing pairs.
+struct ReuseRun {
+  std::int64_t missing = 0, steps = 0, builds = 0;
+};
+ReuseRun run_reused(bool drift_check, long list_steps) {
+  const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"),
+                                 {"run.dp=0.04", "output.snapshot_interval=0"});
+  const ParticleSet ps = build_particles(scene);
+  SolverSetup s = make_setup(scene, ps);
+  s.neighbour_list = NeighbourListMode::on;
+  s.list_steps = list_steps;
+  s.list_drift_check = drift_check;
+  auto e = make_engine("cpu", s, ps);
+  while (e->time() < 0.25) e->step();  // the collapse under way: the front near x = 2 m
+  ReuseRun r;
+  const std::int64_t b0 = e->list_builds();
+  for (int k = 0; k < 200; ++k) {
+    e->step();
+    r.missing += e->list_missing_pairs();
+  }
+  r.steps = 200;
+  r.builds = e->list_builds() - b0;
+  return r;
+}
+
+TEST(NeighbourListReuse, TheDriftCheckKeepsEveryPairListed) {
+  const ReuseRun r = run_reused(true, 50);
+  EXPECT_EQ(r.missing, 0);
+  EXPECT_LT(r.builds, r.steps);      // lists were reused
+  EXPECT_GT(r.builds, r.steps / 50);  // and the drift check, not only the age, rebuilt them
+}
+
+TEST(NeighbourListReuse, WithoutTheDriftCheckPairsAreMissed) {
+  const ReuseRun r = run_reused(false, 50);
+  EXPECT_EQ(r.builds, r.steps / 50);
+  EXPECT_GT(r.missing, 0);
+}
+
+// The same pairs as the per-step cell query, summed in the order of the list's build: a 3D
+// dam break (Symplectic, 60 steps) agrees to rounding with lists serving up to 10 steps, and
+// so do the mDBC walls of the 2D water gate (the module's pass queries the unsorted grid from
+// the ghost nodes; the wall-contact clamp and the rising gate move particles between builds).
+void expect_reuse_agrees(const std::string& file, std::vector<std::string> sets, int steps, double rel) {
+  sets.push_back("output.snapshot_interval=0");
+  const Scene scene = read_scene(testing::case_path(file), sets);
+  const ParticleSet ps = build_particles(scene);
+  SolverSetup on = make_setup(scene, ps), off = on;
+  on.neighbour_list = NeighbourListMode::on;
+  on.list_steps = 10;
+  off.neighbour_list = NeighbourListMode::off;
+  auto a = make_engine("cpu", on, ps), b = make_engine("cpu", off, ps);
+  for (int k = 0; k < steps; ++k) {
+    a->step();
+    b->step();
+  }
+  EXPECT_LT(a->list_builds(), steps / 2);
+  const EngineState x = a->save_state(), y = b->save_state();
+  // Particle order differs (the reused run sorted last at its latest build): match by id.
+  std::vector<std::size_t> at(y.id.size());
+  for (std::size_t k = 0; k < y.id.size(); ++k) at[y.id[k]] = k;
+  double max_dv = 0, vmax = 0, max_dx = 0;
+  for (std::size_t k = 0; k < x.id.size(); ++k) {
+    const std::size_t m = at[x.id[k]];
+    const Real4 va = x.velocity_density[k], vb = y.velocity_density[m];
+    const Real4 pa = x.position[k], pb = y.position[m];
+    max_dv = std::max(max_dv, double(std::fabs(va.x - vb.x) + std::fabs(va.y - vb.y) + std::fabs(va.z - vb.z)));
+    max_dx = std::max(max_dx, double(std::fabs(pa.x - pb.x) + std::fabs(pa.y - pb.y) + std::fabs(pa.z - pb.z)));
+    vmax = std::max(vmax, double(std::fabs(vb.x) + std::fabs(vb.y) + std::fabs(vb.z)));
+  }
+  EXPECT_GT(vmax, 0.05);
+  EXPECT_LE(max_dv, rel * vmax) << "max |dv| " << max_dv << " m/s, max |dx| " << max_dx << " m";
+}
+
+TEST(NeighbourListReuse, DamBreakAgreesWithTheCellQuery) {
+  expect_reuse_agrees("dambreak3d_dsph.toml", {"run.dp=0.03"}, 60, 1e-4);
+}
+
+TEST(NeighbourListReuse, MdbcGateAgreesWithTheCellQuery) {
+  expect_reuse_agrees("gate2d_water.toml", {"run.dp=0.01", "physics.boundary=mdbc"}, 200, 1e-3);
+}
+
 // run.neighbour_list = "auto": a backend whose flag is set lists the neighbours only where
 // the force evaluation walks them more than once (a strain-rate or SPS pass); "on" and "off"
 // override it. (Both backends' flags are false for now: core/solver/setup.h.)

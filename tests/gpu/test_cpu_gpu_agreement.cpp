@@ -116,7 +116,12 @@ INSTANTIATE_TEST_SUITE_P(
         // Particle shifting (core/physics/shifting.h) with its free-surface test, Symplectic and
         // Verlet (the corrector's and the leapfrog's update).
         std::vector<std::string>{"physics.shifting=nofixed", "physics.shifting_free_surface=2.75"},
-        std::vector<std::string>{"physics.shifting=full", "physics.integrator=verlet"}));
+        std::vector<std::string>{"physics.shifting=full", "physics.integrator=verlet"},
+        // One neighbour list serving up to 10 steps (run.neighbour_list_steps): no sort between
+        // builds, the drift check, mDBC's ghost-node queries on the unsorted grid.
+        std::vector<std::string>{"run.neighbour_list=on", "run.neighbour_list_steps=10", "physics.boundary=mdbc"},
+        std::vector<std::string>{"run.neighbour_list=on", "run.neighbour_list_steps=10",
+                                 "run.neighbour_list_skin=0.1", "physics.integrator=verlet"}));
 
 // Non-Newtonian: every law, both shear-rate estimators and both stress forms, on the 3D
 // Carbopol gate scene with its [[material]] block replaced by the law's.
@@ -173,7 +178,9 @@ INSTANTIATE_TEST_SUITE_P(
         LawCase{"rheology = \"herschel-bulkley\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\neta_max = 1000.0",
                 {"physics.boundary=mdbc", "physics.viscous_moments=normalised"}},
         LawCase{"rheology = \"herschel-bulkley\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\neta_max = 1000.0",
-                {"physics.boundary=ghost"}}));
+                {"physics.boundary=ghost"}},
+        LawCase{"rheology = \"herschel-bulkley\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\neta_max = 1000.0",
+                {"physics.boundary=mdbc", "run.neighbour_list=on", "run.neighbour_list_steps=10"}}));
 
 // The 3D gate dam break over the whole run: the front position of the two backends agrees
 // within 1 % at every probe time once the front has left the gate.
