@@ -25,7 +25,8 @@
 // fluid rests on a wall (0.5 dp, the lattice's half-spacing): in flows the pressure holds
 // off the wall (tanks at rest, channels, slumps) the constraint never acts, which
 // summary.json's wall_contacts count shows for any run. What it costs: the pass visits
-// every fluid particle's boundary neighbours once per step.
+// every fluid particle's boundary neighbours once per step (through the neighbour list when
+// there is one: the same neighbours, and the tie rule makes the choice independent of order).
 //
 // The same pass serves every module that has ghost offsets (BoundaryModule::wall_contact);
 // DBC has its own repulsion and no offsets.
@@ -35,12 +36,14 @@
 
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
+#include "core/neighbours/neighbour_list.h"
 #include "core/time/integrators.h"
 
 namespace breach {
 
 struct WallContactPass {
   GridView grid;
+  NeighbourListView nl;     // the step's neighbour list (its boundary candidates), or empty
   real s_min;               // m
   real depth_max;           // m
   BodyKinematics bodies;    // velocity[b]: body b's velocity over the step
@@ -62,7 +65,7 @@ struct WallContactPass {
     real best = real(3.0e38);
     Vec3 xs{0, 0, 0}, n{0, 0, 0};
     int wall = -1, best_j = 0x7fffffff;
-    for_each_neighbour_in(grid, NeighbourPart::boundary, pos, x, [&](int j, Vec3, real) {
+    for_each_neighbour_of(grid, nl, i, NeighbourPart::boundary, pos, x, [&](int j, Vec3, real) {
       const Real4 g = ghost[j];
       const real gl2 = g.x * g.x + g.y * g.y + g.z * g.z;
       if (gl2 == real(0)) return;

@@ -75,6 +75,7 @@
 
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
+#include "core/neighbours/neighbour_list.h"
 #include "core/physics/eos_tait.h"
 #include "core/physics/small_solve.h"
 #include "core/time/integrators.h"
@@ -117,6 +118,7 @@ struct GhostPass {
   real condition_max = kCorrectedConditionMax;  // the corrected values' condition-number bound (small_solve.h)
   bool quadratic_noslip = false;  // physics.noslip_extrapolation = "quadratic" (see the header)
   bool inviscid_wall_velocity = false;  // physics.ghost_inviscid_velocity = "wall" (see the header)
+  NeighbourListView nl{};  // node lists (neighbour_list.h), or empty: the cell grid around the node
 
   // ln: this thread's share of the node's walk (Lanes, core/exec/hd.h); lane 0 writes.
   BREACH_HD void operator()(int i, Lanes ln = {}) const {
@@ -149,7 +151,7 @@ struct GhostPass {
     Vec3 vsum{0, 0, 0};
     real psum = 0;  // Shepard numerator of the pressure carried to the node
     const Vec3 ga = gravity - a_wall;
-    for_each_neighbour_in(grid, NeighbourPart::fluid, pos, xg, [&](int j, Vec3 r, real r2) {
+    for_each_neighbour_of(grid, nl, i, NeighbourPart::fluid, pos, xg, [&](int j, Vec3 r, real r2) {
       // r = x_g - x_j
       const Real4 vj = vel_rho[j];
       const real rr = sqrtf(r2);

@@ -36,6 +36,7 @@
 
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
+#include "core/neighbours/neighbour_list.h"
 #include "core/physics/small_solve.h"
 #include "core/time/integrators.h"
 
@@ -64,6 +65,7 @@ struct MdbcPass {
   Real4* vel_rho;
   Real4* viscous_velocity = nullptr;  // no-slip-viscous: the viscous terms' velocities (may be null)
   real condition_max = kCorrectedConditionMax;  // the corrected values' condition-number bound (small_solve.h)
+  NeighbourListView nl{};  // node lists (neighbour_list.h), or empty: the cell grid around the node
 
   // ln: this thread's share of the node's walk (Lanes, core/exec/hd.h); lane 0 writes.
   BREACH_HD void operator()(int i, Lanes ln = {}) const {
@@ -80,7 +82,7 @@ struct MdbcPass {
     // Unknowns [rho, d/dx, d/dz] in 2D, [rho, d/dx, d/dy, d/dz] in 3D (core/physics/small_solve.h).
     CorrectedSystem<1> sys(dim);
     Vec3 vsum{0, 0, 0};
-    for_each_neighbour_in(grid, NeighbourPart::fluid, pos, xg, [&](int j, Vec3 r, real r2) {
+    for_each_neighbour_of(grid, nl, i, NeighbourPart::fluid, pos, xg, [&](int j, Vec3 r, real r2) {
       // r = x_g - x_j
       const Real4 vj = vel_rho[j];
       const real rr = sqrtf(r2);

@@ -104,13 +104,10 @@ struct CudaExec {
   static constexpr int cell_reach = 2;
   static constexpr const char* name = "cuda";
   static constexpr int block_size = detail::kBlockSize;
-  // The per-step neighbour list (neighbour_list.h) where the force evaluation walks the
-  // neighbours more than once (setup.h, several_neighbour_walks): on by default there (the
-  // gpu tests and memcheck ran with it, session 8). Measured on an H100: with one walk no gain at 107 k
-  // particles (1.030 against 1.042 ms per step) and 23 % slower at 1 M (8.70 against 6.72
-  // ms; gpu-h100-2026-12-13); with a strain-rate pass 6 % faster on the 300 k Carbopol gate
-  // (4.659 against 4.977 ms, s5c) and 1.43x on the 3.4 k Carbopol Poiseuille (0.230 against
-  // 0.330 ms, s7).
+  // The neighbour list (neighbour_list.h), one list serving up to run.neighbour_list_steps
+  // steps, for every scene (setup.h). Built every step it paid only with several walks per
+  // force evaluation (sessions 5-8); kept for 10 steps and written in 32-byte blocks it pays
+  // everywhere (session 20, tests/benchmarks/README.md).
   static constexpr bool neighbour_list_default = true;  // = kCudaNeighbourListDefault (setup.h; engine_cuda.cu checks)
 
   template <class F>

@@ -136,9 +136,11 @@ BREACH_HD bool candidate_in_support(const GridView& g, const Real4* positions, V
 // measured on the H100 (no integer division per range).
 // With `ln` (Lanes, hd.h) this thread takes only candidates ln.lane, ln.lane + ln.count, ...
 // of each range: its share of a walk split over ln.count threads, in the same order.
+// r2_min: the self-exclusion bound (a particle at distance 0 is the query's own); 0 for a
+// query point that is not a particle (a ghost node), where a particle on the point counts.
 template <class F>
 BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
-                                         F&& f, Lanes ln = {}) {
+                                         F&& f, Lanes ln = {}, real r2_min = real(1e-18)) {
   const std::uint32_t* cell_start = g.cell_start + (part == NeighbourPart::boundary ? g.n_cells : 0u);
   const int cx = cell_coord(x.x, g.origin.x, g.inv_cell.x, g.nx);
   const int cy = cell_coord(x.y, g.origin.y, g.inv_cell.y, g.ny);
@@ -210,7 +212,7 @@ BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, 
           Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
           if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
           const real r2 = norm2(d);
-          if (r2 <= g.support2 && r2 >= real(1e-18)) f(static_cast<int>(j), d, r2);
+          if (r2 <= g.support2 && r2 >= r2_min) f(static_cast<int>(j), d, r2);
         }
       }
     }
@@ -272,14 +274,15 @@ inline constexpr int kNeighbourBatchThreads = 128;
 // BREACH_CUDA_NEIGHBOUR_BATCH > 0 (whole walks only: the batch takes no lanes).
 template <class F>
 BREACH_HD void for_each_neighbour_in(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
-                                     F&& f, Lanes ln = {}) {
+                                     F&& f, Lanes ln = {}, real r2_min = real(1e-18)) {
 #if defined(__CUDA_ARCH__) && BREACH_CUDA_NEIGHBOUR_BATCH > 0
   (void)ln;
+  (void)r2_min;  // the batched walk keeps the particle self-exclusion (an experiment, off)
   __shared__ std::uint32_t batch[BREACH_CUDA_NEIGHBOUR_BATCH * kNeighbourBatchThreads];
   for_each_neighbour_batched<BREACH_CUDA_NEIGHBOUR_BATCH>(g, part, positions, x, batch + threadIdx.x,
                                                           kNeighbourBatchThreads, f);
 #else
-  for_each_neighbour_direct(g, part, positions, x, f, ln);
+  for_each_neighbour_direct(g, part, positions, x, f, ln, r2_min);
 #endif
 }
 

@@ -29,14 +29,20 @@
 // still finds every particle within 2h of it. The pairs are those of the per-step query; the
 // summation order is the build's, so results agree with per-step lists to rounding.
 //
-// Layout: index[k * stride + i] is particle i's k-th candidate (consecutive threads read
-// consecutive words); count[i] packs the number of fluid candidates (low 16 bits) and the
-// total (high 16 bits), fluid first, then boundary candidates: for fluid particles always,
-// for boundary particles only when `boundary_pairs` is set (the strain-rate pass of a
-// non-Newtonian fluid with mDBC or ghost walls computes a rate at every wall particle from
-// all its neighbours; otherwise a boundary particle never pairs with another boundary
-// particle). A particle with more than
-// `capacity` candidates gets count kListOverflow and its consumers fall back to the cell
+// Layout: particle i's k-th candidate is index[list_slot(i, k, stride)]: blocks of 8
+// consecutive candidates of one particle (32 bytes, one memory sector), block b of all
+// particles before block b + 1. The build writes a whole block at once (a CUDA thread stages
+// its 8 in shared memory). It wrote word by word into k * stride + i before, each 4-byte store
+// a sector of its own: the build of a 1 M-particle list then took about 3.8 ms on an H200
+// (skin 0.1), more than a whole step (validation/results/gpu-h100-2026-12-22-s20).
+// count[i] packs the number of fluid candidates (low 16 bits) and the total (high 16 bits),
+// fluid first, then boundary candidates: for fluid particles always, for boundary particles
+// only when `boundary_pairs` is set (the strain-rate pass of a non-Newtonian fluid with mDBC
+// or ghost walls computes a rate at every wall particle from all its neighbours; otherwise a
+// boundary particle never pairs with another boundary particle). With node lists (`node`:
+// the mDBC and ghost modules without boundary pairs) a wall particle that has a ghost node
+// lists instead the fluid within R of its node, which is what the module's pass walks; the
+// force pass never walks from such a particle. A particle with more than `capacity` candidates gets count kListOverflow and its consumers fall back to the cell
 // query for it (correct, only slower).
 #pragma once
 
@@ -47,6 +53,11 @@
 namespace breach {
 
 inline constexpr std::uint32_t kListOverflow = 0xFFFFFFFFu;
+inline constexpr std::uint32_t kListBlock = 8;  // candidates per block (one 32-byte sector)
+
+BREACH_HD std::size_t list_slot(std::uint32_t i, std::uint32_t k, std::uint32_t stride) {
+  return (std::size_t(k / kListBlock) * stride + i) * kListBlock + k % kListBlock;
+}
 
 struct NeighbourListView {
   const std::uint32_t* index = nullptr;  // null: no list, every query goes to the cell grid
@@ -64,6 +75,10 @@ struct BuildNeighbourList {
   std::uint32_t* count;
   std::uint32_t stride, capacity;
   int boundary_pairs;  // boundary particles also list their boundary neighbours
+  // Node lists (null: off): a boundary particle with a ghost node (node[i] = x_node - x_i,
+  // has_ghost_node) lists the fluid around its node instead of around itself, for the mDBC
+  // and ghost modules' pass; only where nothing walks from such a particle itself.
+  const Real4* node = nullptr;
   BREACH_HD void operator()(int i) const {
     const Real4 pi = pos[i];
     const code_t c = code_of(pi);
@@ -71,14 +86,43 @@ struct BuildNeighbourList {
       count[i] = 0;
       return;
     }
+    Vec3 x = xyz(pi);
+    const bool at_node = node && !is_fluid(c) && has_ghost_node(node[i]);
+    if (at_node) x = x + xyz(node[i]);
     std::uint32_t k = 0;
+#if defined(__CUDA_ARCH__)
+    // This thread's block of 8 in shared memory (column threadIdx.x, so that the threads of a
+    // warp write different banks), written out as two 16-byte stores when full.
+    __shared__ std::uint32_t stage[kListBlock * kNeighbourBatchThreads];
+    std::uint32_t* mine = stage + threadIdx.x;
+    auto flush = [&](std::uint32_t block) {
+      uint4* out = reinterpret_cast<uint4*>(index + (std::size_t(block) * stride + std::uint32_t(i)) * kListBlock);
+      out[0] = make_uint4(mine[0], mine[kNeighbourBatchThreads], mine[2 * kNeighbourBatchThreads],
+                          mine[3 * kNeighbourBatchThreads]);
+      out[1] = make_uint4(mine[4 * kNeighbourBatchThreads], mine[5 * kNeighbourBatchThreads],
+                          mine[6 * kNeighbourBatchThreads], mine[7 * kNeighbourBatchThreads]);
+    };
     auto add = [&](int j, Vec3, real) {
-      if (k < capacity) index[std::size_t(k) * stride + std::uint32_t(i)] = static_cast<std::uint32_t>(j);
+      if (k < capacity) {
+        mine[(k % kListBlock) * kNeighbourBatchThreads] = static_cast<std::uint32_t>(j);
+        if (k % kListBlock == kListBlock - 1) flush(k / kListBlock);
+      }
       ++k;
     };
-    for_each_neighbour_direct(g, NeighbourPart::fluid, pos, xyz(pi), add);
+#else
+    auto add = [&](int j, Vec3, real) {
+      if (k < capacity) index[list_slot(std::uint32_t(i), k, stride)] = static_cast<std::uint32_t>(j);
+      ++k;
+    };
+#endif
+    // From a node the list also keeps a particle on the node (r = 0): the module's pass drops it
+    // only while it is there (the walks' 1e-18 bound), and it is a neighbour once it moves.
+    for_each_neighbour_direct(g, NeighbourPart::fluid, pos, x, add, Lanes{}, at_node ? real(0) : real(1e-18));
     const std::uint32_t n_fluid = k;
-    if (is_fluid(c) || boundary_pairs) for_each_neighbour_direct(g, NeighbourPart::boundary, pos, xyz(pi), add);
+    if (!at_node && (is_fluid(c) || boundary_pairs)) for_each_neighbour_direct(g, NeighbourPart::boundary, pos, x, add);
+#if defined(__CUDA_ARCH__)
+    if (k < capacity && k % kListBlock != 0) flush(k / kListBlock);  // the last, partial block
+#endif
     count[i] = (k > capacity || k > 0xFFFFu) ? kListOverflow : (n_fluid | (k << 16));
   }
 };
@@ -88,9 +132,11 @@ struct BuildNeighbourList {
 // Calls f(j, r_ij, r2) for the neighbours of sorted particle i (at position x) in one part,
 // exactly as for_each_neighbour_in(g, part, positions, x, f, ln) would, through the list when
 // there is one for i (lane ln.lane of ln.count takes every ln.count-th entry).
+// r2_min as in for_each_neighbour_direct (0 from a ghost node).
 template <class F>
 BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView& nl, int i, NeighbourPart part,
-                                     const Real4* positions, Vec3 x, F&& f, Lanes ln = {}) {
+                                     const Real4* positions, Vec3 x, F&& f, Lanes ln = {},
+                                     real r2_min = real(1e-18)) {
   if (nl.index) {
     const std::uint32_t c = nl.count[i];
     if (c != kListOverflow) {
@@ -99,17 +145,17 @@ BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView&
       const std::uint32_t k1 = part == NeighbourPart::fluid ? n_fluid : n_total;
       const bool periodic = g.periodic_x | g.periodic_y | g.periodic_z;
       for (std::uint32_t k = k0 + std::uint32_t(ln.lane); k < k1; k += std::uint32_t(ln.count)) {
-        const int j = static_cast<int>(nl.index[std::size_t(k) * nl.stride + std::uint32_t(i)]);
+        const int j = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k, nl.stride)]);
         const Real4 pj = positions[j];
         Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
         if (periodic) d = wrap_separation(g, d);
         const real r2 = norm2(d);
-        if (r2 <= g.support2 && r2 >= real(1e-18)) f(j, d, r2);
+        if (r2 <= g.support2 && r2 >= r2_min) f(j, d, r2);
       }
       return;
     }
   }
-  for_each_neighbour_in(g, part, positions, x, f, ln);
+  for_each_neighbour_in(g, part, positions, x, f, ln, r2_min);
 }
 
 }  // namespace breach

@@ -192,7 +192,7 @@ struct RunSpec {
   // The list's skin (radius 2h (1 + skin)) and the most steps one list (and one sort) serves;
   // it is rebuilt sooner when particles may have moved skin h since (neighbour_list.h).
   double neighbour_list_skin = 0.05;
-  long neighbour_list_steps = 1;
+  long neighbour_list_steps = 10;
   // "compensated": float32 positions with a Kahan remainder per particle (integrators.h,
   // add_compensated); "plain": float32 positions alone (16 bytes per particle less)
   std::string position_update = "compensated";

@@ -327,7 +327,8 @@ class Engine final : public EngineBase {
     }
     t_ += r.dt;
     ++step_;
-    list_still_valid_ = list_serves_next_step(m + kDriftSlot);
+    // Verlet's next dt comes from its next force pass: this one's, with room to grow.
+    list_still_valid_ = list_serves_next_step(m, s_.integrator == IntegratorKind::verlet ? 1.5 * r.dt : dt_next_);
     r.time = t_;
     r.step = step_;
     return r;
@@ -492,8 +493,12 @@ class Engine final : public EngineBase {
       // Wall particles pair with wall particles only in the strain-rate pass of a fluid
       // whose walls carry the flow's velocity (interaction.h, StrainRatePass).
       const int boundary_pairs = s_.non_newtonian && !boundary_->pair_rule().wall_velocity_mirror;
+      // Node lists (neighbour_list.h): the module's pass walks the list from each wall
+      // particle's ghost node, where no pass walks from the wall particle itself.
+      list_at_nodes_ = uses_ghost_offsets(boundary_->prepare_kind()) && !boundary_pairs && ghost_.size();
       Exec::for_each(n_, passes::BuildNeighbourList{g, pos_.data(), nl_index_.data(), nl_count_.data(),
-                                                    std::uint32_t(n_), list_capacity_, boundary_pairs});
+                                                    std::uint32_t(n_), list_capacity_, boundary_pairs,
+                                                    list_at_nodes_ ? ghost_.data() : nullptr});
       list_boundary_pairs_ = boundary_pairs;
       ++list_builds_;
       list_age_ = 0;
@@ -520,24 +525,27 @@ class Engine final : public EngineBase {
   }
   // Whether the next step may keep this list (and skip the sort): it has served fewer than
   // list_steps steps and no particle can move more than the allowance from its place at the
-  // build before the next rebuild's chance. Symplectic's passes see x^n and the predictor's
-  // x^n + dt/2 v^n (bodies: half their step's displacement); Verlet's pass sees x^n only.
-  // m: DriftTerms' maxima of the step just taken.
-  bool list_serves_next_step(const real* m) {
+  // build before the next rebuild's chance. The next step's passes see x^n, the predictor's
+  // x^n + dt/2 v^n and, in the wall-contact clamp, x^(n+1) = x^n + dt (v^n + v^(n+1)) / 2
+  // (Verlet: x^n + dt v^n + dt^2/2 a^n), so the reach is the measured drift plus
+  // dt (|v|max + dt (|a|max + |g|)) with this step's maxima, 10 % added for the next step's
+  // change, or a moving body's step. m: the limits buffer of the step just taken (DtTerms of
+  // its passes, then DriftTerms); dt: the next step's (a bound of it for Verlet).
+  bool list_serves_next_step(const real* m, double dt) {
     if (!use_list_) return false;
     ++list_age_;
     if (list_age_ >= s_.list_steps) return false;
     if (!s_.list_drift_check) return true;
-    double reach = std::sqrt(double(m[0]));
-    if (s_.integrator != IntegratorKind::verlet) {
-      double body = 0;
-      if (s_.motion.size() > 0) {
-        const BodyKinematics k = s_.motion.over_step(t_, dt_next_);
-        for (int b = 0; b < k.n; ++b) body = std::max(body, double(std::sqrt(norm2(k.delta[b]))));
-      }
-      reach += std::max(0.5 * dt_next_ * std::sqrt(double(m[1])), 0.5 * body);
+    const real* drift = m + kDriftSlot;
+    const double a = std::sqrt(std::max(double(m[0]), double(m[passes::DtTerms::K])));
+    const double g = std::sqrt(s_.gravity[0] * s_.gravity[0] + s_.gravity[1] * s_.gravity[1] +
+                               s_.gravity[2] * s_.gravity[2]);
+    double step = dt * (std::sqrt(double(drift[1])) + dt * (a + g));
+    if (s_.motion.size() > 0) {
+      const BodyKinematics k = s_.motion.over_step(t_, dt);
+      for (int b = 0; b < k.n; ++b) step = std::max(step, double(std::sqrt(norm2(k.delta[b]))));
     }
-    return reach <= list_drift_allowance();
+    return std::sqrt(double(drift[0])) + 1.1 * step <= list_drift_allowance();
   }
 
   // The step's neighbour list, or an empty view (every query through the cell grid).
@@ -545,6 +553,8 @@ class Engine final : public EngineBase {
     if (!use_list_) return NeighbourListView{};
     return NeighbourListView{nl_index_.data(), nl_count_.data(), std::uint32_t(n_), list_capacity_};
   }
+  // The list for the module's pass from the ghost nodes, or an empty view (the cell grid).
+  NeighbourListView node_list() const { return list_at_nodes_ ? neighbour_list() : NeighbourListView{}; }
   // Particles whose candidates overflowed the list's capacity (they use the cell grid).
   bool neighbour_list_on() const override { return use_list_; }
   int force_lanes() const override { return force_lanes_; }
@@ -566,6 +576,7 @@ class Engine final : public EngineBase {
     const auto pos = pos_.download();
     const auto idx = nl_index_.download();
     const auto cnt = nl_count_.download();
+    const auto node = list_at_nodes_ ? ghost_.download() : std::vector<Real4>();
     const GridView g = grid();
     std::int64_t missing = 0;
     std::vector<char> listed(n_, 0);
@@ -573,19 +584,22 @@ class Engine final : public EngineBase {
       const code_t ci = code_of(pos[i]);
       if (ci == kOut || cnt[i] == kListOverflow) continue;
       const std::uint32_t n_fluid = cnt[i] & 0xFFFFu, n_total = cnt[i] >> 16;
-      for (std::uint32_t k = 0; k < n_total; ++k) listed[idx[std::size_t(k) * n_ + i]] = k < n_fluid ? 1 : 2;
+      for (std::uint32_t k = 0; k < n_total; ++k) listed[idx[list_slot(std::uint32_t(i), k, n_)]] = k < n_fluid ? 1 : 2;
+      // A wall particle with node lists: the fluid around its ghost node.
+      const bool at_node = !node.empty() && !is_fluid(ci) && has_ghost_node(node[i]);
+      const Vec3 x = at_node ? xyz(pos[i]) + xyz(node[i]) : xyz(pos[i]);
       for (std::size_t j = 0; j < n_; ++j) {
         const code_t cj = code_of(pos[j]);
         if (j == i || cj == kOut) continue;
         const bool fluid_j = is_fluid(cj);
-        if (!fluid_j && !is_fluid(ci) && !list_boundary_pairs_) continue;
-        Vec3 d = make_vec3(pos[i].x - pos[j].x, pos[i].y - pos[j].y, pos[i].z - pos[j].z);
+        if (!fluid_j && (at_node || (!is_fluid(ci) && !list_boundary_pairs_))) continue;
+        Vec3 d = make_vec3(x.x - pos[j].x, x.y - pos[j].y, x.z - pos[j].z);
         if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
         const real r2 = norm2(d);
         if (r2 > g.support2 || r2 < real(1e-18)) continue;
         if (listed[j] != (fluid_j ? 1 : 2)) ++missing;
       }
-      for (std::uint32_t k = 0; k < n_total; ++k) listed[idx[std::size_t(k) * n_ + i]] = 0;
+      for (std::uint32_t k = 0; k < n_total; ++k) listed[idx[list_slot(std::uint32_t(i), k, n_)]] = 0;
     }
     return missing;
   }
@@ -599,7 +613,7 @@ class Engine final : public EngineBase {
   // The no-penetration clamp after a position update (mDBC, ghost; physics.wall_contact).
   void wall_contact(const StepCoefficients& c) {
     if (!contact_count_.size()) return;
-    Exec::for_each_lanes(n_, force_lanes_, WallContactPass{grid(), real(s_.wall_contact_distance), real(s_.dp), c.bodies, ghost_.data(),
+    Exec::for_each_lanes(n_, force_lanes_, WallContactPass{grid(), neighbour_list(), real(s_.wall_contact_distance), real(s_.dp), c.bodies, ghost_.data(),
                                        pos_.data(), vel_rho_.data(),
                                        vel_rho_prev_.size() ? vel_rho_prev_.data() : nullptr,
                                        contact_count_.data()});
@@ -681,19 +695,24 @@ class Engine final : public EngineBase {
         bk.velocity[b] = Vec3{real(v[0]), real(v[1]), real(v[2])};
         bk.delta[b] = Vec3{0, 0, 0};
       }
-      if (prep == BoundaryPrepareKind::ghost_nodes)
-        Exec::for_each_lanes(n_, boundary_lanes_, MdbcPass<Kernel>{grid(), k, real(s_.mass_fluid), real(s_.rho0), s_.dim,
-                                            boundary_->options().slip, bk, pos_.data(), ghost_.data(),
-                                            vel_rho_.data(), viscous_vel_.size() ? viscous_vel_.data() : nullptr,
-                                            real(boundary_->options().condition_max)});
-      else  // ghost_particles; wall accelerations 0: Breach's motions are piecewise-constant velocities
-        Exec::for_each_lanes(n_, boundary_lanes_, GhostPass<Kernel>{grid(), k, eos_(), real(s_.mass_fluid), s_.dim,
-                                             Vec3{real(s_.gravity[0]), real(s_.gravity[1]), real(s_.gravity[2])},
-                                             bk, BodyAccelerations{}, pos_.data(), ghost_.data(), vel_rho_.data(),
-                                             viscous_vel_.size() ? viscous_vel_.data() : nullptr,
-                                             real(boundary_->options().condition_max),
-                                             boundary_->options().quadratic_noslip,
-                                             boundary_->options().inviscid_wall_velocity});
+      if (prep == BoundaryPrepareKind::ghost_nodes) {
+        MdbcPass<Kernel> m{grid(), k, real(s_.mass_fluid), real(s_.rho0), s_.dim,
+                           boundary_->options().slip, bk, pos_.data(), ghost_.data(),
+                           vel_rho_.data(), viscous_vel_.size() ? viscous_vel_.data() : nullptr,
+                           real(boundary_->options().condition_max)};
+        m.nl = node_list();
+        Exec::for_each_lanes(n_, boundary_lanes_, m);
+      } else {  // ghost_particles; wall accelerations 0: Breach's motions are piecewise-constant velocities
+        GhostPass<Kernel> gp{grid(), k, eos_(), real(s_.mass_fluid), s_.dim,
+                             Vec3{real(s_.gravity[0]), real(s_.gravity[1]), real(s_.gravity[2])},
+                             bk, BodyAccelerations{}, pos_.data(), ghost_.data(), vel_rho_.data(),
+                             viscous_vel_.size() ? viscous_vel_.data() : nullptr,
+                             real(boundary_->options().condition_max),
+                             boundary_->options().quadratic_noslip,
+                             boundary_->options().inviscid_wall_velocity};
+        gp.nl = node_list();
+        Exec::for_each_lanes(n_, boundary_lanes_, gp);
+      }
     }
   }
 
@@ -869,6 +888,7 @@ class Engine final : public EngineBase {
   // The list's reuse (list_serves_next_step): the next step keeps the list and the sort.
   bool list_still_valid_ = false;
   int list_boundary_pairs_ = 0;
+  bool list_at_nodes_ = false;    // wall particles with a ghost node list the fluid around it
   long list_age_ = 0;             // steps the current list has served
   std::int64_t list_builds_ = 0;  // sorts with a list build since the engine started
   Buffer<Exec, Real4> pos_build_;  // the positions at the build (list_steps > 1)

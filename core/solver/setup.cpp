@@ -278,7 +278,7 @@ void compress_hydrostatic(const SolverSetup& s, const ParticleSet& particles, st
 namespace breach {
 
 std::uint32_t neighbour_list_capacity(const SolverSetup& s) {
-  if (s.list_capacity > 0) return s.list_capacity;
+  if (s.list_capacity > 0) return (s.list_capacity + 7) / 8 * 8;  // whole blocks (neighbour_list.h)
   const double pi = 3.14159265358979323846;
   const double r = s.support * (1 + grid_skin(s, true)) / s.dp;
   const double full = s.dim == 3 ? 4.0 / 3.0 * pi * r * r * r : pi * r * r;

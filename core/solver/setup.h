@@ -17,11 +17,12 @@
 
 namespace breach {
 
-// The per-step neighbour list (core/neighbours/neighbour_list.h): the backend's default, or
-// forced on or off (scene key run.neighbour_list). A backend's default is a flag: "on for
-// scenes whose force evaluation walks the neighbours more than once" (a strain-rate or SPS
-// pass before the forces), off otherwise. On for CUDA, where it pays (1.43x on the 3.4 k
-// Carbopol Poiseuille, 6 % on the 300 k gate; tests/benchmarks/README.md); off for the CPU.
+// The neighbour list (core/neighbours/neighbour_list.h): the backend's default, or forced on
+// or off (scene key run.neighbour_list). A backend's default is a flag. CUDA: on for every
+// scene, since one list serves up to run.neighbour_list_steps steps (session 20, H200: the
+// DualSPHysics case at 1 M 2.168 against 3.551 ms per step, at 107 k 0.294 against 0.528;
+// whole runs to t = 0.4 s 1.38x and 1.46x; tests/benchmarks/README.md). The CPU: off (with a
+// strain-rate pass it saves 10-27 % of the step in 2D and costs 4-5 % in 3D, built every step).
 enum class NeighbourListMode { automatic, on, off };
 inline constexpr bool kCpuNeighbourListDefault = false;   // CpuExec::neighbour_list_default
 inline constexpr bool kCudaNeighbourListDefault = true;   // CudaExec::neighbour_list_default
@@ -102,7 +103,7 @@ struct SolverSetup {
   // the list's radius is 2h (1 + list_skin); one list (and the sort under it) serves up to
   // list_steps steps, and is rebuilt sooner when a particle may have moved list_skin h since.
   double list_skin = 0.05;
-  long list_steps = 1;
+  long list_steps = 10;
   bool list_drift_check = true;  // false only in the test that shows what the check prevents
   std::uint32_t list_capacity = 0;  // > 0: candidates per particle (tests of the overflow path)
 
@@ -127,8 +128,6 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles);
 void compress_hydrostatic(const SolverSetup& s, const ParticleSet& particles, std::vector<Vec3d>& position,
                           std::vector<double>& fluid_density);
 
-// More than one neighbour walk per force evaluation: the strain-rate pass of a non-Newtonian
-// fluid or the SPS pass, then the force pass (where a list is walked again, not rebuilt).
 // Threads per particle in a neighbour pass (Lanes, core/exec/hd.h): `requested`
 // (run.cuda_lanes) when > 0; else (auto) the most lanes, up to 4, that keep the walking
 // particles' threads (`walkers` x lanes) within `waves` x `resident`, the device's resident
@@ -147,12 +146,9 @@ inline int force_lanes(int requested, std::int64_t walkers, std::int64_t residen
   return lanes;
 }
 
-inline bool several_neighbour_walks(const SolverSetup& s) {
-  return s.non_newtonian || s.viscosity == ViscosityKind::laminar_sps;
-}
 inline bool uses_neighbour_list(const SolverSetup& s, bool backend_default) {
   return s.neighbour_list == NeighbourListMode::on ||
-         (s.neighbour_list == NeighbourListMode::automatic && backend_default && several_neighbour_walks(s));
+         (s.neighbour_list == NeighbourListMode::automatic && backend_default);
 }
 inline double grid_skin(const SolverSetup& s, bool list) {
   return s.grid_skin >= 0 ? s.grid_skin : (list ? s.list_skin : 0.0);

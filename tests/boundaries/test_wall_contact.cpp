@@ -71,7 +71,7 @@ Out run(const std::vector<Probe>& probes, code_t wall_code, Vec3 wall_velocity, 
   bodies.n = 1;
   bodies.velocity[0] = wall_velocity;
   bodies.delta[0] = Vec3{0, 0, 0};
-  WallContactPass pass{cells.view(), real(0.25 * kDp), real(kDp), bodies, bghost.data(), bpos.data(), bvr.data(),
+  WallContactPass pass{cells.view(), NeighbourListView{}, real(0.25 * kDp), real(kDp), bodies, bghost.data(), bpos.data(), bvr.data(),
                        verlet ? bprev.data() : nullptr, count.data()};
   CpuExec::for_each(n, pass);
   Out o{bpos.download(), bvr.download(), bprev.download(), 0};

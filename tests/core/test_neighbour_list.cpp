@@ -30,6 +30,7 @@ Pair run_both(const std::string& file, std::vector<std::string> sets, int steps,
   const ParticleSet ps = build_particles(scene);
   SolverSetup on = make_setup(scene, ps), off = on;
   on.neighbour_list = NeighbourListMode::on;
+  on.list_steps = 1;  // a list per step: the cell query's order, so bitwise its results
   on.list_capacity = capacity;
   off.neighbour_list = NeighbourListMode::off;
   off.grid_skin = 0.05;
@@ -108,9 +109,9 @@ TEST(NeighbourList, SymplecticAgreesWithTheCellQuery) {
 struct ReuseRun {
   std::int64_t missing = 0, steps = 0, builds = 0;
 };
-ReuseRun run_reused(bool drift_check, long list_steps) {
+ReuseRun run_reused(bool drift_check, long list_steps, const char* boundary = "dbc") {
   const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"),
-                                 {"run.dp=0.04", "output.snapshot_interval=0"});
+                                 {"run.dp=0.04", "output.snapshot_interval=0", std::string("physics.boundary=") + boundary});
   const ParticleSet ps = build_particles(scene);
   SolverSetup s = make_setup(scene, ps);
   s.neighbour_list = NeighbourListMode::on;
@@ -136,6 +137,14 @@ TEST(NeighbourListReuse, TheDriftCheckKeepsEveryPairListed) {
   EXPECT_GT(r.builds, r.steps / 50);  // and the drift check, not only the age, rebuilt them
 }
 
+// mDBC walls list the fluid around their ghost nodes (node lists), checked there.
+TEST(NeighbourListReuse, TheDriftCheckKeepsEveryNodePairListed) {
+  const ReuseRun r = run_reused(true, 50, "mdbc");
+  EXPECT_EQ(r.missing, 0);
+  EXPECT_LT(r.builds, r.steps);
+  EXPECT_GT(r.builds, r.steps / 50);
+}
+
 TEST(NeighbourListReuse, WithoutTheDriftCheckPairsAreMissed) {
   const ReuseRun r = run_reused(false, 50);
   EXPECT_EQ(r.builds, r.steps / 50);
@@ -145,7 +154,8 @@ TEST(NeighbourListReuse, WithoutTheDriftCheckPairsAreMissed) {
 // The same pairs as the per-step cell query, summed in the order of the list's build: a 3D
 // dam break (Symplectic, 60 steps) agrees to rounding with lists serving up to 10 steps, and
 // so do the mDBC walls of the 2D water gate (the module's pass queries the unsorted grid from
-// the ghost nodes; the wall-contact clamp and the rising gate move particles between builds).
+// the ghost nodes through node lists; the wall-contact clamp and the rising gate move
+// particles between builds).
 void expect_reuse_agrees(const std::string& file, std::vector<std::string> sets, int steps, double rel) {
   sets.push_back("output.snapshot_interval=0");
   const Scene scene = read_scene(testing::case_path(file), sets);
@@ -160,6 +170,7 @@ void expect_reuse_agrees(const std::string& file, std::vector<std::string> sets,
     b->step();
   }
   EXPECT_LT(a->list_builds(), steps / 2);
+  EXPECT_EQ(a->list_missing_pairs(), 0);
   const EngineState x = a->save_state(), y = b->save_state();
   // Particle order differs (the reused run sorted last at its latest build): match by id.
   std::vector<std::size_t> at(y.id.size());
@@ -185,24 +196,24 @@ TEST(NeighbourListReuse, MdbcGateAgreesWithTheCellQuery) {
   expect_reuse_agrees("gate2d_water.toml", {"run.dp=0.01", "physics.boundary=mdbc"}, 200, 1e-3);
 }
 
-// run.neighbour_list = "auto": a backend whose flag is set lists the neighbours only where
-// the force evaluation walks them more than once (a strain-rate or SPS pass); "on" and "off"
-// override it. (Both backends' flags are false for now: core/solver/setup.h.)
-TEST(NeighbourList, AutoListsOnlyForSeveralWalks) {
+// run.neighbour_list = "auto": a backend whose flag is set (CUDA) lists the neighbours for
+// every scene, one whose flag is clear (the CPU) for none; "on" and "off" override it.
+TEST(NeighbourList, AutoFollowsTheBackendsFlag) {
   auto setup = [](const char* file, std::vector<std::string> sets) {
     sets.push_back("run.dp=0.03");
     const Scene scene = read_scene(testing::case_path(file), sets);
     return make_setup(scene, build_particles(scene));
   };
   const SolverSetup gel = setup("gate3d_carbopol.toml", {});
-  const SolverSetup sps = setup("gate3d_water.toml", {"physics.viscosity=laminar+sps"});
   const SolverSetup water = setup("gate3d_water.toml", {"physics.viscosity=laminar"});
-  EXPECT_TRUE(uses_neighbour_list(gel, true));
-  EXPECT_TRUE(uses_neighbour_list(sps, true));
-  EXPECT_FALSE(uses_neighbour_list(water, true));
-  for (const SolverSetup* s : {&gel, &sps, &water}) EXPECT_FALSE(uses_neighbour_list(*s, false));
+  EXPECT_EQ(gel.list_steps, 10);  // run.neighbour_list_steps' default
+  for (const SolverSetup* s : {&gel, &water}) {
+    EXPECT_TRUE(uses_neighbour_list(*s, true));
+    EXPECT_FALSE(uses_neighbour_list(*s, false));
+  }
   EXPECT_FALSE(uses_neighbour_list(setup("gate3d_carbopol.toml", {"run.neighbour_list=off"}), true));
   EXPECT_TRUE(uses_neighbour_list(setup("gate3d_water.toml", {"run.neighbour_list=on"}), false));
+  EXPECT_EQ(setup("gate3d_water.toml", {"run.neighbour_list_steps=1"}).list_steps, 1);
 }
 
 // The passes' lanes (Lanes, core/exec/hd.h): auto takes the most lanes, up to 4, that keep
