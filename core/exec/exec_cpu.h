@@ -23,10 +23,12 @@ struct CpuExec {
   // (fewer candidates), the GPU from fewer, longer contiguous ranges.
   static constexpr int cell_reach = 2;
   static constexpr const char* name = "cpu";
-  // The per-step neighbour list (neighbour_list.h) is off by default: with cells of h the
-  // CPU's candidate tests are cheap and the list's memory traffic is not (measure with
-  // `breach bench --neighbour-list on`).
-  static constexpr bool neighbour_list_default = false;
+  // The neighbour list (neighbour_list.h) is on by default, one list serving up to
+  // run.neighbour_list_steps steps: on this project's 2-core machine the DualSPHysics case at
+  // 107 k ran 127.5 ms per step against 179.4 without a list (50 steps from rest) and 199.9
+  // with a list built every step, which is why it was off before (tests/benchmarks/README.md,
+  // session 20).
+  static constexpr bool neighbour_list_default = true;
 
   template <class F>
   static void for_each(std::int64_t n, F f) {

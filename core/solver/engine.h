@@ -336,6 +336,9 @@ class Engine final : public EngineBase {
 
   EngineState save_state() override {
     Exec::synchronize();
+    // The step after a checkpoint rebuilds the list, as a run resumed from it does (restore
+    // sorts): so a resumed run continues bit for bit (tests/cli/kill_and_resume.sh).
+    list_still_valid_ = false;
     EngineState st;
     st.time = t_;
     st.dt_next = dt_next_;

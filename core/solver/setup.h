@@ -21,10 +21,10 @@ namespace breach {
 // or off (scene key run.neighbour_list). A backend's default is a flag. CUDA: on for every
 // scene, since one list serves up to run.neighbour_list_steps steps (session 20, H200: the
 // DualSPHysics case at 1 M 2.168 against 3.551 ms per step, at 107 k 0.294 against 0.528;
-// whole runs to t = 0.4 s 1.38x and 1.46x; tests/benchmarks/README.md). The CPU: off (with a
-// strain-rate pass it saves 10-27 % of the step in 2D and costs 4-5 % in 3D, built every step).
+// whole runs to t = 0.4 s 1.38x and 1.46x; tests/benchmarks/README.md). The CPU: on too
+// (2 cores, the same case at 107 k: 127.5 against 179.4 ms per step; exec_cpu.h).
 enum class NeighbourListMode { automatic, on, off };
-inline constexpr bool kCpuNeighbourListDefault = false;   // CpuExec::neighbour_list_default
+inline constexpr bool kCpuNeighbourListDefault = true;    // CpuExec::neighbour_list_default
 inline constexpr bool kCudaNeighbourListDefault = true;   // CudaExec::neighbour_list_default
 
 struct SolverSetup {

@@ -97,7 +97,9 @@ void expect_same_run(const std::string& file, std::vector<std::string> sets, int
   sets.push_back("output.snapshot_interval=0");
   const Scene scene = read_scene(testing::case_path(file), sets);
   const ParticleSet ps = build_particles(scene);
-  SolverSetup off = make_setup(scene, ps), on = off;
+  SolverSetup off = make_setup(scene, ps);
+  off.neighbour_list = NeighbourListMode::off;  // the walks through the grid, where culling acts
+  SolverSetup on = off;
   ASSERT_FALSE(off.cell_cull);
   on.cell_cull = true;
   auto a = make_engine("cpu", on, ps), b = make_engine("cpu", off, ps);

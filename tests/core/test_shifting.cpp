@@ -136,8 +136,8 @@ TEST(Shifting, OffAllocatesNothing) {
   const SolverSetup on = make_setup(on_scene, ps), off = make_setup(off_scene, ps);
   auto a = make_engine("cpu", on, ps), b = make_engine("cpu", off, ps);
   EXPECT_EQ(a->bytes_per_particle(), b->bytes_per_particle() + 16);
-  EXPECT_EQ(b->bytes_per_particle(), estimate_bytes_per_particle(off, false));
-  EXPECT_EQ(a->bytes_per_particle(), estimate_bytes_per_particle(on, false));
+  EXPECT_EQ(b->bytes_per_particle(), estimate_bytes_per_particle(off, uses_neighbour_list(off, kCpuNeighbourListDefault)));
+  EXPECT_EQ(a->bytes_per_particle(), estimate_bytes_per_particle(on, uses_neighbour_list(on, kCpuNeighbourListDefault)));
   const auto fx = on.active_effects();
   EXPECT_NE(std::find(fx.begin(), fx.end(), "shifting:full(A=-2,tfs=0)"), fx.end());
 }

@@ -111,8 +111,9 @@ INSTANTIATE_TEST_SUITE_P(
         // Cell culling in the neighbour query (run.cell_cull): on the CPU bitwise the whole
         // block (NeighbourCull tests), so here the GPU's culled walk against it; with ghost
         // nodes, whose queries sit at mirrored points, and the list off.
-        std::vector<std::string>{"run.cell_cull=on", "physics.boundary=ghost"},
-        std::vector<std::string>{"run.cell_cull=on", "physics.boundary=mdbc", "physics.viscosity=laminar+sps"},
+        std::vector<std::string>{"run.cell_cull=on", "run.neighbour_list=off", "physics.boundary=ghost"},
+        std::vector<std::string>{"run.cell_cull=on", "run.neighbour_list=off", "physics.boundary=mdbc",
+                                 "physics.viscosity=laminar+sps"},
         // Particle shifting (core/physics/shifting.h) with its free-surface test, Symplectic and
         // Verlet (the corrector's and the leapfrog's update).
         std::vector<std::string>{"physics.shifting=nofixed", "physics.shifting_free_surface=2.75"},
