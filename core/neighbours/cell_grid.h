@@ -274,15 +274,14 @@ inline constexpr int kNeighbourBatchThreads = 128;
 // BREACH_CUDA_NEIGHBOUR_BATCH > 0 (whole walks only: the batch takes no lanes).
 template <class F>
 BREACH_HD void for_each_neighbour_in(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
-                                     F&& f, Lanes ln = {}, real r2_min = real(1e-18)) {
+                                     F&& f, Lanes ln = {}) {
 #if defined(__CUDA_ARCH__) && BREACH_CUDA_NEIGHBOUR_BATCH > 0
   (void)ln;
-  (void)r2_min;  // the batched walk keeps the particle self-exclusion (an experiment, off)
   __shared__ std::uint32_t batch[BREACH_CUDA_NEIGHBOUR_BATCH * kNeighbourBatchThreads];
   for_each_neighbour_batched<BREACH_CUDA_NEIGHBOUR_BATCH>(g, part, positions, x, batch + threadIdx.x,
                                                           kNeighbourBatchThreads, f);
 #else
-  for_each_neighbour_direct(g, part, positions, x, f, ln, r2_min);
+  for_each_neighbour_direct(g, part, positions, x, f, ln);
 #endif
 }
 

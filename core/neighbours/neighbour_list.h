@@ -23,8 +23,9 @@
 // displacement is below (R - 2h) / 2 = skin h. The engine (engine.h, list_serves_next_step)
 // measures the largest displacement after each step (DriftTerms: minimum image; a particle
 // whose code changed, one that left the domain, counts as infinitely far) and rebuilds before
-// the next step unless it stays below that bound through the next step's passes (Symplectic:
-// the predictor's dt/2 v, and half a moving body's step). The cell grid under the list has
+// the next step unless it stays below that bound through the next step's passes, up to the
+// wall-contact clamp at x^(n+1) (dt (|v|max + dt (|a|max + |g|)) + 10 %, or a moving body's
+// step). The cell grid under the list has
 // cells of R / reach, so a query from any point (the boundary modules' ghost nodes, probes)
 // still finds every particle within 2h of it. The pairs are those of the per-step query; the
 // summation order is the build's, so results agree with per-step lists to rounding.
@@ -42,7 +43,8 @@
 // boundary particle never pairs with another boundary particle). With node lists (`node`:
 // the mDBC and ghost modules without boundary pairs) a wall particle that has a ghost node
 // lists instead the fluid within R of its node, which is what the module's pass walks; the
-// force pass never walks from such a particle. A particle with more than `capacity` candidates gets count kListOverflow and its consumers fall back to the cell
+// force pass never walks from such a particle. A particle with more than `capacity`
+// candidates gets count kListOverflow and its consumers fall back to the cell
 // query for it (correct, only slower).
 #pragma once
 
@@ -132,11 +134,9 @@ struct BuildNeighbourList {
 // Calls f(j, r_ij, r2) for the neighbours of sorted particle i (at position x) in one part,
 // exactly as for_each_neighbour_in(g, part, positions, x, f, ln) would, through the list when
 // there is one for i (lane ln.lane of ln.count takes every ln.count-th entry).
-// r2_min as in for_each_neighbour_direct (0 from a ghost node).
 template <class F>
 BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView& nl, int i, NeighbourPart part,
-                                     const Real4* positions, Vec3 x, F&& f, Lanes ln = {},
-                                     real r2_min = real(1e-18)) {
+                                     const Real4* positions, Vec3 x, F&& f, Lanes ln = {}) {
   if (nl.index) {
     const std::uint32_t c = nl.count[i];
     if (c != kListOverflow) {
@@ -150,12 +150,12 @@ BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView&
         Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
         if (periodic) d = wrap_separation(g, d);
         const real r2 = norm2(d);
-        if (r2 <= g.support2 && r2 >= r2_min) f(j, d, r2);
+        if (r2 <= g.support2 && r2 >= real(1e-18)) f(j, d, r2);
       }
       return;
     }
   }
-  for_each_neighbour_in(g, part, positions, x, f, ln, r2_min);
+  for_each_neighbour_in(g, part, positions, x, f, ln);
 }
 
 }  // namespace breach
