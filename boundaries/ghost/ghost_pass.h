@@ -142,6 +142,10 @@ struct GhostPass {
       if (ln.lane == 0) plain(i, v_wall);
       return;
     }
+    if (list_holds_no_fluid(nl, i)) {  // the node sees no fluid: as the Shepard test below
+      if (ln.lane == 0) plain(i, v_wall);
+      return;
+    }
     const Vec3 g{g4.x, g4.y, g4.z};
     const Vec3 xg = xyz(p4) + g;
 

@@ -77,6 +77,10 @@ struct MdbcPass {
     if (viscous_velocity && ln.lane == 0) viscous_velocity[i] = Real4{v_wall.x, v_wall.y, v_wall.z, 0};  // unless set below
     const Real4 g4 = ghost[i];
     if (!has_ghost_node(g4)) return;
+    if (list_holds_no_fluid(nl, i)) {  // the node sees no fluid: as the Shepard test below
+      if (ln.lane == 0) vel_rho[i] = Real4{v_wall.x, v_wall.y, v_wall.z, rho0};
+      return;
+    }
     const Vec3 xg = Vec3{p4.x + g4.x, p4.y + g4.y, p4.z + g4.z};
 
     // Unknowns [rho, d/dx, d/dz] in 2D, [rho, d/dx, d/dy, d/dz] in 3D (core/physics/small_solve.h).

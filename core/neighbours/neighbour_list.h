@@ -52,6 +52,11 @@
 
 #include "core/neighbours/cell_grid.h"
 
+// Candidates a list walk loads per iteration (for_each_neighbour_of): 1 or 2 (see there).
+#ifndef BREACH_LIST_PAIRS_PER_ITERATION
+#define BREACH_LIST_PAIRS_PER_ITERATION 2
+#endif
+
 namespace breach {
 
 inline constexpr std::uint32_t kListOverflow = 0xFFFFFFFFu;
@@ -144,18 +149,46 @@ BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView&
       const std::uint32_t k0 = part == NeighbourPart::fluid ? 0u : n_fluid;
       const std::uint32_t k1 = part == NeighbourPart::fluid ? n_fluid : n_total;
       const bool periodic = g.periodic_x | g.periodic_y | g.periodic_z;
-      for (std::uint32_t k = k0 + std::uint32_t(ln.lane); k < k1; k += std::uint32_t(ln.count)) {
-        const int j = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k, nl.stride)]);
-        const Real4 pj = positions[j];
+      const std::uint32_t step = std::uint32_t(ln.count);
+      auto visit = [&](int j, const Real4& pj) {
         Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
         if (periodic) d = wrap_separation(g, d);
         const real r2 = norm2(d);
         if (r2 <= g.support2 && r2 >= real(1e-18)) f(j, d, r2);
+      };
+      std::uint32_t k = k0 + std::uint32_t(ln.lane);
+#if BREACH_LIST_PAIRS_PER_ITERATION >= 2
+      // Two candidates per iteration: both indices, then both positions are loaded before
+      // either pair body runs, so a thread has two load chains in flight (the walks are
+      // latency-bound: few warps per scheduler at 10^5 particles). The pairs reach f in the
+      // same order as one at a time, so the sums are unchanged.
+      for (; k + step < k1; k += 2 * step) {
+        const int j0 = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k, nl.stride)]);
+        const int j1 = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k + step, nl.stride)]);
+        const Real4 p0 = positions[j0], p1 = positions[j1];
+        visit(j0, p0);
+        visit(j1, p1);
+      }
+#endif
+      for (; k < k1; k += step) {
+        const int j = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k, nl.stride)]);
+        visit(j, positions[j]);
       }
       return;
     }
   }
   for_each_neighbour_in(g, part, positions, x, f, ln);
+}
+
+// Whether i's list proves that no fluid particle lies within the support of its query point:
+// there is a list, i's entry did not overflow, and it holds no fluid candidate. Exact while
+// the list serves (every fluid particle within 2h of the point is listed). The boundary
+// modules' passes return early for such a node (most wall particles of a tank are dry), where
+// the walk would only sum zeros and reduce them over the lanes.
+BREACH_HD bool list_holds_no_fluid(const NeighbourListView& nl, int i) {
+  if (!nl.index) return false;
+  const std::uint32_t c = nl.count[i];
+  return c != kListOverflow && (c & 0xFFFFu) == 0;
 }
 
 }  // namespace breach

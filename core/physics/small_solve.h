@@ -15,39 +15,66 @@ namespace breach {
 // Solves a x = b for the K right-hand sides (n <= 4) by Gaussian elimination with partial
 // pivoting, in place; returns the determinant of a (0 when singular; x is then left unset).
 // Each right-hand side is eliminated on its own, so a column's result does not depend on K.
+// Every array index is a compile-time constant once the loops unroll (the pivot row is
+// swapped in by comparison, not by indexing with it), so on a GPU the matrices stay in
+// registers: indexed by the pivot, they went to local memory (MdbcPass had a 224-byte stack
+// frame, GhostPass 416 B with spills; nvcc 13, sm_90, `-Xptxas -v`).
 template <int K>
 BREACH_HD real solve_small_rhs(real a[4][4], real b[4][K], int n, real x[4][K]) {
   constexpr int k = K;
   real det = 1;
-  for (int c = 0; c < n; ++c) {
+#pragma unroll
+  for (int c = 0; c < 4; ++c) {
+    if (c >= n) break;
     int p = c;
-    for (int r = c + 1; r < n; ++r)
-      if (fabsf(a[r][c]) > fabsf(a[p][c])) p = r;
-    if (a[p][c] == real(0)) return 0;
-    if (p != c) {
-      for (int q = 0; q < n; ++q) {
-        const real t = a[c][q];
-        a[c][q] = a[p][q];
-        a[p][q] = t;
+    real best = fabsf(a[c][c]);
+#pragma unroll
+    for (int r = c + 1; r < 4; ++r)
+      if (r < n && fabsf(a[r][c]) > best) {
+        p = r;
+        best = fabsf(a[r][c]);
       }
-      for (int q = 0; q < k; ++q) {
-        const real t = b[c][q];
-        b[c][q] = b[p][q];
-        b[p][q] = t;
+    if (best == real(0)) return 0;
+    if (p != c) {
+#pragma unroll
+      for (int r = c + 1; r < 4; ++r) {
+        if (r != p) continue;
+#pragma unroll
+        for (int q = 0; q < 4; ++q) {
+          const real t = a[c][q];
+          a[c][q] = a[r][q];
+          a[r][q] = t;
+        }
+#pragma unroll
+        for (int q = 0; q < k; ++q) {
+          const real t = b[c][q];
+          b[c][q] = b[r][q];
+          b[r][q] = t;
+        }
       }
       det = -det;
     }
     det *= a[c][c];
-    for (int r = c + 1; r < n; ++r) {
+#pragma unroll
+    for (int r = c + 1; r < 4; ++r) {
+      if (r >= n) break;
       const real f = a[r][c] / a[c][c];
-      for (int q = c; q < n; ++q) a[r][q] -= f * a[c][q];
+#pragma unroll
+      for (int q = c; q < 4; ++q)
+        if (q < n) a[r][q] -= f * a[c][q];
+#pragma unroll
       for (int q = 0; q < k; ++q) b[r][q] -= f * b[c][q];
     }
   }
+#pragma unroll
   for (int q = 0; q < k; ++q)
-    for (int r = n - 1; r >= 0; --r) {
+#pragma unroll
+    for (int r = 3; r >= 0; --r) {
+      if (r >= n) continue;
       real s = b[r][q];
-      for (int c = r + 1; c < n; ++c) s -= a[r][c] * x[c][q];
+#pragma unroll
+      for (int c = r + 1; c < 4; ++c)
+        if (c < n) s -= a[r][c] * x[c][q];
       x[r][q] = s / a[r][r];
     }
   return det;
@@ -55,41 +82,64 @@ BREACH_HD real solve_small_rhs(real a[4][4], real b[4][K], int n, real x[4][K]) 
 
 // The infinity-norm condition number ||a|| ||a^-1|| of an n x n matrix (n <= 4), by
 // Gauss-Jordan elimination with partial pivoting on a copy; 3e38 when a is singular.
+// Register-resident as solve_small_rhs.
 BREACH_HD real condition_inf(const real (&a_in)[4][4], int n) {
   real a[4][4], inv[4][4];
   real norm_a = 0;
-  for (int r = 0; r < n; ++r) {
+#pragma unroll
+  for (int r = 0; r < 4; ++r) {
     real row = 0;
-    for (int c = 0; c < n; ++c) {
+#pragma unroll
+    for (int c = 0; c < 4; ++c) {
       a[r][c] = a_in[r][c];
       inv[r][c] = r == c ? real(1) : real(0);
-      row += fabsf(a_in[r][c]);
+      if (r < n && c < n) row += fabsf(a_in[r][c]);
     }
-    norm_a = rmax(norm_a, row);
+    if (r < n) norm_a = rmax(norm_a, row);
   }
-  for (int c = 0; c < n; ++c) {
+#pragma unroll
+  for (int c = 0; c < 4; ++c) {
+    if (c >= n) break;
     int p = c;
-    for (int r = c + 1; r < n; ++r)
-      if (fabsf(a[r][c]) > fabsf(a[p][c])) p = r;
-    if (a[p][c] == real(0)) return real(3.0e38);
-    if (p != c)
-      for (int q = 0; q < n; ++q) {
-        real t = a[c][q]; a[c][q] = a[p][q]; a[p][q] = t;
-        t = inv[c][q]; inv[c][q] = inv[p][q]; inv[p][q] = t;
+    real best = fabsf(a[c][c]);
+#pragma unroll
+    for (int r = c + 1; r < 4; ++r)
+      if (r < n && fabsf(a[r][c]) > best) {
+        p = r;
+        best = fabsf(a[r][c]);
       }
+    if (best == real(0)) return real(3.0e38);
+    if (p != c) {
+#pragma unroll
+      for (int r = c + 1; r < 4; ++r) {
+        if (r != p) continue;
+#pragma unroll
+        for (int q = 0; q < 4; ++q) {
+          real t = a[c][q]; a[c][q] = a[r][q]; a[r][q] = t;
+          t = inv[c][q]; inv[c][q] = inv[r][q]; inv[r][q] = t;
+        }
+      }
+    }
     const real d = real(1) / a[c][c];
-    for (int q = 0; q < n; ++q) { a[c][q] *= d; inv[c][q] *= d; }
-    for (int r = 0; r < n; ++r) {
-      if (r == c) continue;
+#pragma unroll
+    for (int q = 0; q < 4; ++q) { a[c][q] *= d; inv[c][q] *= d; }
+#pragma unroll
+    for (int r = 0; r < 4; ++r) {
+      if (r == c || r >= n) continue;
       const real f = a[r][c];
       if (f == real(0)) continue;
-      for (int q = 0; q < n; ++q) { a[r][q] -= f * a[c][q]; inv[r][q] -= f * inv[c][q]; }
+#pragma unroll
+      for (int q = 0; q < 4; ++q) { a[r][q] -= f * a[c][q]; inv[r][q] -= f * inv[c][q]; }
     }
   }
   real norm_inv = 0;
-  for (int r = 0; r < n; ++r) {
+#pragma unroll
+  for (int r = 0; r < 4; ++r) {
+    if (r >= n) break;
     real row = 0;
-    for (int c = 0; c < n; ++c) row += fabsf(inv[r][c]);
+#pragma unroll
+    for (int c = 0; c < 4; ++c)
+      if (c < n) row += fabsf(inv[r][c]);
     norm_inv = rmax(norm_inv, row);
   }
   return norm_a * norm_inv;

@@ -196,6 +196,12 @@ TEST(NeighbourListReuse, MdbcGateAgreesWithTheCellQuery) {
   expect_reuse_agrees("gate2d_water.toml", {"run.dp=0.01", "physics.boundary=mdbc"}, 200, 1e-3);
 }
 
+// Ghost walls: the module's pass returns early for a node whose list holds no fluid
+// (list_holds_no_fluid); the cell query walks every node.
+TEST(NeighbourListReuse, GhostGateAgreesWithTheCellQuery) {
+  expect_reuse_agrees("gate2d_water.toml", {"run.dp=0.01", "physics.boundary=ghost"}, 200, 1e-3);
+}
+
 // run.neighbour_list = "auto": a backend whose flag is set (CUDA) lists the neighbours for
 // every scene, one whose flag is clear (the CPU) for none; "on" and "off" override it.
 TEST(NeighbourList, AutoFollowsTheBackendsFlag) {
