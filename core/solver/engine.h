@@ -160,7 +160,8 @@ class Engine final : public EngineBase {
     use_list_ = uses_neighbour_list(s_, Exec::neighbour_list_default);
     force_lanes_ = breach::force_lanes(s_.cuda_lanes, std::int64_t(ps.n_fluid), Exec::resident_threads());
     boundary_lanes_ =
-        breach::force_lanes(s_.cuda_lanes, std::int64_t(ps.n_wall + ps.n_body), Exec::resident_threads(), 3);
+        breach::force_lanes(s_.cuda_boundary_lanes > 0 ? s_.cuda_boundary_lanes : s_.cuda_lanes,
+                            std::int64_t(ps.n_wall + ps.n_body), Exec::resident_threads(), 3);
     cells_.reset(s_.domain, s_.support, n_, s_.cell_reach > 0 ? s_.cell_reach : Exec::cell_reach,
                  grid_skin(s_, use_list_), s_.cell_cull);
     if (use_list_) {
@@ -561,6 +562,7 @@ class Engine final : public EngineBase {
   // Particles whose candidates overflowed the list's capacity (they use the cell grid).
   bool neighbour_list_on() const override { return use_list_; }
   int force_lanes() const override { return force_lanes_; }
+  int boundary_lanes() const override { return boundary_lanes_; }
   std::int64_t list_overflows() override {
     if (!use_list_) return 0;
     const auto c = nl_count_.download();

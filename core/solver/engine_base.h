@@ -59,6 +59,7 @@ class EngineBase {
   virtual std::int64_t list_missing_pairs() { return -1; }
   // Threads per particle in the force pass (run.cuda_lanes; 1 on the CPU).
   virtual int force_lanes() const { return 1; }
+  virtual int boundary_lanes() const { return 1; }  // the mDBC/ghost pass's (run.cuda_boundary_lanes)
   // Times the wall-contact clamp moved a fluid particle (boundaries/contact/wall_contact.h).
   virtual std::int64_t wall_contacts() { return 0; }
   // Checkpoints: the whole state, and a restore that continues bit for bit.

@@ -92,6 +92,7 @@ struct SolverSetup {
   // Threads per particle in the CUDA force pass (Lanes, core/exec/hd.h); 0: auto
   // (force_lanes). The CPU always uses one.
   int cuda_lanes = 0;
+  int cuda_boundary_lanes = 0;  // run.cuda_boundary_lanes: the module pass's lanes; 0 = auto (boundary_lanes)
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
   // add_compensated); false: plain float32 additions.
