@@ -513,6 +513,18 @@ struct StrainRatePass {
       return;
     }
     const Real4 vi4 = vel_rho[i];
+    if (!is_fluid(ci) && list_holds_no_fluid(nl, i)) {
+      // A dry wall particle (its list holds no fluid within 2h): no fluid pair reads its
+      // viscosity, and it sees no shear, so its rate is 0 and its viscosity the law's at rate 0,
+      // what a fixed wall away from the fluid computes from its wall neighbours anyway (the
+      // viscous time-step limit, which takes every particle's viscosity, stays as it was).
+      // Without it every wall particle of a tank walked ~170 candidates per pass to find that.
+      if (ln.lane != 0) return;
+      nu[i] = law.apparent_viscosity(real(0)) / vi4.w;
+      rate[i] = 0;
+      if (constitutive) stress[i] = SymTensor{};
+      return;
+    }
     // A wall particle's own rate is taken at its viscous (no-slip) velocity when its module
     // keeps one (Marrone ghosts).
     const Vec3 vi = (!is_fluid(ci) && wall_velocity) ? xyz(wall_velocity[i]) : xyz(vi4);
