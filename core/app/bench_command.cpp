@@ -2,7 +2,9 @@
 //
 // The benchmark scenes (names are stable: CSV files from different runs compare row by row):
 //   dsph_107k, dsph_1m        the DualSPHysics 3D dam break of issue 5 (cases/dambreak3d_dsph.toml)
-//                             at dp 0.011 m and 0.0047 m, DBC; *_mdbc the same with mDBC
+//                             at dp 0.011 m and 0.0047 m, DBC; *_mdbc the same with mDBC, *_ghost
+//                             with ghost walls, *_mdbc_predictor with mDBC updated once per step
+//                             (before the predictor, DualSPHysics' default)
 //   carbopol_gate_300k_mdbc   the 3D Carbopol dam break with the rising gate (cases/
 //                             gate3d_carbopol.toml, Herschel-Bulkley, SPH shear rate, Morris,
 //                             Symplectic) at dp 0.0045 m with mDBC walls
@@ -47,6 +49,12 @@ std::vector<Bench> benches() {
       {"dsph_107k_mdbc", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.boundary=mdbc"}},
       {"dsph_1m", "dambreak3d_dsph.toml", {"run.dp=0.0047"}},
       {"dsph_1m_mdbc", "dambreak3d_dsph.toml", {"run.dp=0.0047", "physics.boundary=mdbc"}},
+      // mDBC as DualSPHysics 5.4 runs it by default (MDBCCorrector = 0): the boundary values
+      // taken once per step, before the predictor's force pass (physics.boundary_update).
+      {"dsph_107k_mdbc_predictor", "dambreak3d_dsph.toml",
+       {"run.dp=0.011", "physics.boundary=mdbc", "physics.boundary_update=predictor"}},
+      {"dsph_1m_mdbc_predictor", "dambreak3d_dsph.toml",
+       {"run.dp=0.0047", "physics.boundary=mdbc", "physics.boundary_update=predictor"}},
       {"dsph_107k_ghost", "dambreak3d_dsph.toml", {"run.dp=0.011", "physics.boundary=ghost"}},
       {"dsph_1m_ghost", "dambreak3d_dsph.toml", {"run.dp=0.0047", "physics.boundary=ghost"}},
       {"carbopol_gate_300k_mdbc", "gate3d_carbopol.toml", {"run.dp=0.0045", "physics.boundary=mdbc"}},
