@@ -119,6 +119,7 @@ struct GhostPass {
   bool quadratic_noslip = false;  // physics.noslip_extrapolation = "quadratic" (see the header)
   bool inviscid_wall_velocity = false;  // physics.ghost_inviscid_velocity = "wall" (see the header)
   NeighbourListView nl{};  // node lists (neighbour_list.h), or empty: the cell grid around the node
+  const std::uint32_t* node_fluid = nullptr;  // passes::NodeSeesFluid's flags, or null
 
   // ln: this thread's share of the node's walk (Lanes, core/exec/hd.h); lane 0 writes.
   BREACH_HD void operator()(int i, Lanes ln = {}) const {
@@ -142,7 +143,7 @@ struct GhostPass {
       if (ln.lane == 0) plain(i, v_wall);
       return;
     }
-    if (list_holds_no_fluid(nl, i)) {  // the node sees no fluid: as the Shepard test below
+    if (node_sees_no_fluid(nl, node_fluid, i)) {  // the node sees no fluid: as the Shepard test below
       if (ln.lane == 0) plain(i, v_wall);
       return;
     }
@@ -182,8 +183,10 @@ struct GhostPass {
     }
     real p_g = psum / shepard, rho_g = sys.b[0][1] / shepard;  // Shepard values
     real x[4][K] = {};
-    const bool conditioned = sys.condition(kernel.h) <= condition_max;
     const bool solved = fabsf(sys.solve(x)) >= real(1e-3);
+    // The condition number (a second elimination) is needed by the quadratic no-slip below,
+    // and otherwise only where the corrected pressure is not below its Shepard value.
+    const bool conditioned = (K == 5 || (solved && !(x[0][0] < p_g))) && sys.condition(kernel.h) <= condition_max;
     if (solved) {  // first-order corrected values at x_g
       // An ill-conditioned node may lower the wall's pressure, never raise it beyond its
       // Shepard value (core/physics/small_solve.h, kCorrectedConditionMax).

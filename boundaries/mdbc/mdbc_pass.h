@@ -66,6 +66,7 @@ struct MdbcPass {
   Real4* viscous_velocity = nullptr;  // no-slip-viscous: the viscous terms' velocities (may be null)
   real condition_max = kCorrectedConditionMax;  // the corrected values' condition-number bound (small_solve.h)
   NeighbourListView nl{};  // node lists (neighbour_list.h), or empty: the cell grid around the node
+  const std::uint32_t* node_fluid = nullptr;  // passes::NodeSeesFluid's flags, or null
 
   // ln: this thread's share of the node's walk (Lanes, core/exec/hd.h); lane 0 writes.
   BREACH_HD void operator()(int i, Lanes ln = {}) const {
@@ -77,7 +78,7 @@ struct MdbcPass {
     if (viscous_velocity && ln.lane == 0) viscous_velocity[i] = Real4{v_wall.x, v_wall.y, v_wall.z, 0};  // unless set below
     const Real4 g4 = ghost[i];
     if (!has_ghost_node(g4)) return;
-    if (list_holds_no_fluid(nl, i)) {  // the node sees no fluid: as the Shepard test below
+    if (node_sees_no_fluid(nl, node_fluid, i)) {  // the node sees no fluid: as the Shepard test below
       if (ln.lane == 0) vel_rho[i] = Real4{v_wall.x, v_wall.y, v_wall.z, rho0};
       return;
     }
@@ -109,10 +110,11 @@ struct MdbcPass {
     }
     real rho = sys.b[0][0] / shepard;  // the Shepard value
     real x[4][1] = {};
-    const bool conditioned = sys.condition(kernel.h) <= condition_max;
     if (fabsf(sys.solve(x)) >= real(1e-3)) {
       const real rho1 = x[0][0] - dot(Vec3{g4.x, g4.y, g4.z}, sys.gradient(x, 0));  // x_b - x_g = -g
       // An ill-conditioned node may soften the wall, never stiffen it beyond its Shepard value.
+      // So the condition number (a second elimination) matters only where rho1 is the larger.
+      const bool conditioned = rho1 <= rho || sys.condition(kernel.h) <= condition_max;
       rho = conditioned ? rho1 : rmin(rho1, rho);
     }
     out.w = rmax(rho, rho0);

@@ -53,8 +53,15 @@
 #include "core/neighbours/cell_grid.h"
 
 // Candidates a list walk loads per iteration (for_each_neighbour_of): 1 or 2 (see there).
+// Two on the GPU (H100, session 21: dsph_107k 0.292-0.296 ms per step against 0.305-0.309,
+// dsph_1m 2.15-2.16 against 2.22), one on the CPU (2 cores of this project's machine:
+// dsph_107k 133-136 ms per step against 142-145 with two; tests/benchmarks/README.md).
 #ifndef BREACH_LIST_PAIRS_PER_ITERATION
+#if defined(__CUDA_ARCH__)
 #define BREACH_LIST_PAIRS_PER_ITERATION 2
+#else
+#define BREACH_LIST_PAIRS_PER_ITERATION 1
+#endif
 #endif
 
 namespace breach {
@@ -134,6 +141,31 @@ struct BuildNeighbourList {
   }
 };
 
+// Wall particles whose own list is a list around themselves (boundary pairs: the strain-rate
+// pass of a non-Newtonian fluid walks from them), not around their ghost node: whether any
+// fluid particle lies within the list radius of the node, out[i] = 1 if so, else 0 (1 for
+// fluid and for walls without a node). Built with the list; while the list serves, a node
+// without fluid at the build has none within 2h (the drift check bounds both ends' motion),
+// so the module's pass returns early there as it does for an empty node list.
+struct NodeSeesFluid {
+  GridView g;  // support2 = R^2 (the list radius)
+  const Real4* pos;
+  const Real4* node;  // x_node - x_i (has_ghost_node)
+  std::uint32_t* out;
+  BREACH_HD void operator()(int i) const {
+    const Real4 pi = pos[i];
+    const Real4 gi = node[i];
+    if (is_fluid(code_of(pi)) || code_of(pi) == kOut || !has_ghost_node(gi)) {
+      out[i] = 1;
+      return;
+    }
+    std::uint32_t found = 0;
+    for_each_neighbour_direct(g, NeighbourPart::fluid, pos, make_vec3(pi.x + gi.x, pi.y + gi.y, pi.z + gi.z),
+                              [&](int, Vec3, real) { found = 1; }, Lanes{}, real(0));
+    out[i] = found;
+  }
+};
+
 }  // namespace passes
 
 // Calls f(j, r_ij, r2) for the neighbours of sorted particle i (at position x) in one part,
@@ -189,6 +221,11 @@ BREACH_HD bool list_holds_no_fluid(const NeighbourListView& nl, int i) {
   if (!nl.index) return false;
   const std::uint32_t c = nl.count[i];
   return c != kListOverflow && (c & 0xFFFFu) == 0;
+}
+// The same for the module's pass at wall particle i's ghost node: its node list holds no
+// fluid, or (scenes whose walls list around themselves) passes::NodeSeesFluid found none.
+BREACH_HD bool node_sees_no_fluid(const NeighbourListView& nl, const std::uint32_t* node_fluid, int i) {
+  return list_holds_no_fluid(nl, i) || (node_fluid && node_fluid[i] == 0);
 }
 
 }  // namespace breach

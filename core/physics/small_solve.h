@@ -12,6 +12,34 @@
 
 namespace breach {
 
+// The pivot of column c: the row r in [c, n) with the largest |a[r][c]| (the first of equals);
+// best receives that value.
+BREACH_HD int pivot_row(const real (*a)[4], int c, int n, real& best) {
+  int p = c;
+  best = fabsf(a[c][c]);
+#pragma unroll
+  for (int r = 1; r < 4; ++r)
+    if (r > c && r < n && fabsf(a[r][c]) > best) {
+      p = r;
+      best = fabsf(a[r][c]);
+    }
+  return p;
+}
+// Swaps rows c and p > c of an array with W columns, by comparison (compile-time indices).
+template <int W>
+BREACH_HD void swap_rows(real (*m)[W], int c, int p) {
+#pragma unroll
+  for (int r = 1; r < 4; ++r) {
+    if (r != p || r <= c) continue;
+#pragma unroll
+    for (int q = 0; q < W; ++q) {
+      const real t = m[c][q];
+      m[c][q] = m[r][q];
+      m[r][q] = t;
+    }
+  }
+}
+
 // Solves a x = b for the K right-hand sides (n <= 4) by Gaussian elimination with partial
 // pivoting, in place; returns the determinant of a (0 when singular; x is then left unset).
 // Each right-hand side is eliminated on its own, so a column's result does not depend on K.
@@ -21,37 +49,16 @@ namespace breach {
 // frame, GhostPass 416 B with spills; nvcc 13, sm_90, `-Xptxas -v`).
 template <int K>
 BREACH_HD real solve_small_rhs(real a[4][4], real b[4][K], int n, real x[4][K]) {
-  constexpr int k = K;
   real det = 1;
 #pragma unroll
   for (int c = 0; c < 4; ++c) {
     if (c >= n) break;
-    int p = c;
-    real best = fabsf(a[c][c]);
-#pragma unroll
-    for (int r = c + 1; r < 4; ++r)
-      if (r < n && fabsf(a[r][c]) > best) {
-        p = r;
-        best = fabsf(a[r][c]);
-      }
+    real best;
+    const int p = pivot_row(a, c, n, best);
     if (best == real(0)) return 0;
     if (p != c) {
-#pragma unroll
-      for (int r = c + 1; r < 4; ++r) {
-        if (r != p) continue;
-#pragma unroll
-        for (int q = 0; q < 4; ++q) {
-          const real t = a[c][q];
-          a[c][q] = a[r][q];
-          a[r][q] = t;
-        }
-#pragma unroll
-        for (int q = 0; q < k; ++q) {
-          const real t = b[c][q];
-          b[c][q] = b[r][q];
-          b[r][q] = t;
-        }
-      }
+      swap_rows<4>(a, c, p);
+      swap_rows<K>(b, c, p);
       det = -det;
     }
     det *= a[c][c];
@@ -63,11 +70,11 @@ BREACH_HD real solve_small_rhs(real a[4][4], real b[4][K], int n, real x[4][K]) 
       for (int q = c; q < 4; ++q)
         if (q < n) a[r][q] -= f * a[c][q];
 #pragma unroll
-      for (int q = 0; q < k; ++q) b[r][q] -= f * b[c][q];
+      for (int q = 0; q < K; ++q) b[r][q] -= f * b[c][q];
     }
   }
 #pragma unroll
-  for (int q = 0; q < k; ++q)
+  for (int q = 0; q < K; ++q)
 #pragma unroll
     for (int r = 3; r >= 0; --r) {
       if (r >= n) continue;
@@ -100,25 +107,12 @@ BREACH_HD real condition_inf(const real (&a_in)[4][4], int n) {
 #pragma unroll
   for (int c = 0; c < 4; ++c) {
     if (c >= n) break;
-    int p = c;
-    real best = fabsf(a[c][c]);
-#pragma unroll
-    for (int r = c + 1; r < 4; ++r)
-      if (r < n && fabsf(a[r][c]) > best) {
-        p = r;
-        best = fabsf(a[r][c]);
-      }
+    real best;
+    const int p = pivot_row(a, c, n, best);
     if (best == real(0)) return real(3.0e38);
     if (p != c) {
-#pragma unroll
-      for (int r = c + 1; r < 4; ++r) {
-        if (r != p) continue;
-#pragma unroll
-        for (int q = 0; q < 4; ++q) {
-          real t = a[c][q]; a[c][q] = a[r][q]; a[r][q] = t;
-          t = inv[c][q]; inv[c][q] = inv[r][q]; inv[r][q] = t;
-        }
-      }
+      swap_rows<4>(a, c, p);
+      swap_rows<4>(inv, c, p);
     }
     const real d = real(1) / a[c][c];
 #pragma unroll

@@ -265,7 +265,7 @@ class Engine final : public EngineBase {
                     nl_index_.bytes() + nl_count_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
-                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes();
+                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes();
     return n_ ? b / n_ : 0;
   }
 
@@ -504,6 +504,12 @@ class Engine final : public EngineBase {
                                                     std::uint32_t(n_), list_capacity_, boundary_pairs,
                                                     list_at_nodes_ ? ghost_.data() : nullptr});
       list_boundary_pairs_ = boundary_pairs;
+      // Walls that list around themselves: which ghost nodes see fluid (NodeSeesFluid).
+      node_flags_ = uses_ghost_offsets(boundary_->prepare_kind()) && boundary_pairs && ghost_.size();
+      if (node_flags_) {
+        if (node_fluid_.size() != n_) node_fluid_.resize(n_);
+        Exec::for_each(n_, passes::NodeSeesFluid{g, pos_.data(), ghost_.data(), node_fluid_.data()});
+      }
       ++list_builds_;
       list_age_ = 0;
       if (s_.list_steps > 1) pos_build_.copy_from(pos_);
@@ -706,6 +712,7 @@ class Engine final : public EngineBase {
                            vel_rho_.data(), viscous_vel_.size() ? viscous_vel_.data() : nullptr,
                            real(boundary_->options().condition_max)};
         m.nl = node_list();
+        m.node_fluid = node_flags_ ? node_fluid_.data() : nullptr;
         Exec::for_each_lanes(n_, boundary_lanes_, m);
       } else {  // ghost_particles; wall accelerations 0: Breach's motions are piecewise-constant velocities
         GhostPass<Kernel> gp{grid(), k, eos_(), real(s_.mass_fluid), s_.dim,
@@ -716,6 +723,7 @@ class Engine final : public EngineBase {
                              boundary_->options().quadratic_noslip,
                              boundary_->options().inviscid_wall_velocity};
         gp.nl = node_list();
+        gp.node_fluid = node_flags_ ? node_fluid_.data() : nullptr;
         Exec::for_each_lanes(n_, boundary_lanes_, gp);
       }
     }
@@ -888,11 +896,12 @@ class Engine final : public EngineBase {
   Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_, ghost_, body_force_;
   Buffer<Exec, Real4> viscous_vel_;  // the boundary module's no-slip velocities (rule viscous_velocity_field)
   Buffer<Exec, real> press_, visc_dt_, nu_, rate_, limits_;
-  Buffer<Exec, std::uint32_t> id_, tmp_u32_, nl_index_, nl_count_;
+  Buffer<Exec, std::uint32_t> id_, tmp_u32_, nl_index_, nl_count_, node_fluid_;
   bool use_list_ = false;
   // The list's reuse (list_serves_next_step): the next step keeps the list and the sort.
   bool list_still_valid_ = false;
   int list_boundary_pairs_ = 0;
+  bool node_flags_ = false;       // node_fluid_ holds NodeSeesFluid's flags for the current list
   bool list_at_nodes_ = false;    // wall particles with a ghost node list the fluid around it
   long list_age_ = 0;             // steps the current list has served
   std::int64_t list_builds_ = 0;  // sorts with a list build since the engine started

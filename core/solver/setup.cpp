@@ -310,6 +310,12 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
   }
   if (list) b += 4 * std::size_t(neighbour_list_capacity(s)) + 4;  // candidates, counts
   if (list && s.list_steps > 1) b += 16;  // the positions at the list's build (its drift check)
+  {  // walls that list around themselves: which ghost nodes see fluid (passes::NodeSeesFluid)
+    const auto module = make_boundary_module(s.boundary, s.boundary_options);
+    if (list && !s.ghost_offset.empty() && uses_ghost_offsets(module->prepare_kind()) && s.non_newtonian &&
+        !module->pair_rule().wall_velocity_mirror)
+      b += 4;
+  }
   return b;
 }
 

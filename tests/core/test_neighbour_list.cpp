@@ -202,6 +202,13 @@ TEST(NeighbourListReuse, GhostGateAgreesWithTheCellQuery) {
   expect_reuse_agrees("gate2d_water.toml", {"run.dp=0.01", "physics.boundary=ghost"}, 200, 1e-3);
 }
 
+// A non-Newtonian fluid behind mDBC walls: the walls list around themselves (the strain-rate
+// pass walks from them), the module's pass walks the cell grid from the nodes and returns
+// early where passes::NodeSeesFluid found no fluid; a dry wall's rate is 0 (StrainRatePass).
+TEST(NeighbourListReuse, CarbopolMdbcGateAgreesWithTheCellQuery) {
+  expect_reuse_agrees("gate2d_carbopol.toml", {"run.dp=0.01", "physics.boundary=mdbc"}, 200, 1e-3);
+}
+
 // run.neighbour_list = "auto": a backend whose flag is set (CUDA) lists the neighbours for
 // every scene, one whose flag is clear (the CPU) for none; "on" and "off" override it.
 TEST(NeighbourList, AutoFollowsTheBackendsFlag) {
