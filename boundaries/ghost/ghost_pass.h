@@ -139,11 +139,8 @@ struct GhostPass {
       a_wall = accelerations.value[c - kBodyBase];
     }
     const Real4 g4 = ghost[i];
-    if (!has_ghost_node(g4)) {  // no wetted surface
-      if (ln.lane == 0) plain(i, v_wall);
-      return;
-    }
-    if (node_sees_no_fluid(nl, node_fluid, i)) {  // the node sees no fluid: as the Shepard test below
+    // No wetted surface, or a node that sees no fluid (as the Shepard test below would find).
+    if (!has_ghost_node(g4) || node_sees_no_fluid(nl, node_fluid, i)) {
       if (ln.lane == 0) plain(i, v_wall);
       return;
     }
