@@ -65,11 +65,10 @@ struct WallContactPass {
     real best = real(3.0e38);
     Vec3 xs{0, 0, 0}, n{0, 0, 0};
     int wall = -1, best_j = 0x7fffffff;
-    for_each_neighbour_of(grid, nl, i, NeighbourPart::boundary, pos, x, [&](int j, Vec3, real) {
-      const Real4 g = ghost[j];
+    auto load = [&](int j) { return ghost[j]; };
+    for_each_neighbour_loading(grid, nl, i, NeighbourPart::boundary, pos, x, load, [&](int j, Vec3, real, const Real4& pj, const Real4& g) {
       const real gl2 = g.x * g.x + g.y * g.y + g.z * g.z;
       if (gl2 == real(0)) return;
-      const Real4 pj = pos[j];
       const Vec3 s{pj.x + real(0.5) * g.x, pj.y + real(0.5) * g.y, pj.z + real(0.5) * g.z};
       const real d2 = norm2(x - s);
       if (d2 < best || (d2 == best && j < best_j)) {

@@ -153,9 +153,9 @@ struct GhostPass {
     Vec3 vsum{0, 0, 0};
     real psum = 0;  // Shepard numerator of the pressure carried to the node
     const Vec3 ga = gravity - a_wall;
-    for_each_neighbour_of(grid, nl, i, NeighbourPart::fluid, pos, xg, [&](int j, Vec3 r, real r2) {
+    auto load = [&](int j) { return vel_rho[j]; };
+    for_each_neighbour_loading(grid, nl, i, NeighbourPart::fluid, pos, xg, load, [&](int, Vec3 r, real r2, const Real4&, const Real4& vj) {
       // r = x_g - x_j
-      const Real4 vj = vel_rho[j];
       const real rr = sqrtf(r2);
       const real w = kernel.w(rr);
       const real vol = mass_fluid / vj.w;

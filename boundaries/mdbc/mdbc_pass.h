@@ -87,9 +87,9 @@ struct MdbcPass {
     // Unknowns [rho, d/dx, d/dz] in 2D, [rho, d/dx, d/dy, d/dz] in 3D (core/physics/small_solve.h).
     CorrectedSystem<1> sys(dim);
     Vec3 vsum{0, 0, 0};
-    for_each_neighbour_of(grid, nl, i, NeighbourPart::fluid, pos, xg, [&](int j, Vec3 r, real r2) {
+    auto load = [&](int j) { return vel_rho[j]; };
+    for_each_neighbour_loading(grid, nl, i, NeighbourPart::fluid, pos, xg, load, [&](int, Vec3 r, real r2, const Real4&, const Real4& vj) {
       // r = x_g - x_j
-      const Real4 vj = vel_rho[j];
       const real rr = sqrtf(r2);
       const real w = kernel.w(rr);
       const real vol = mass_fluid / vj.w;

@@ -64,6 +64,20 @@
 #endif
 #endif
 
+// Whether a list walk loads each candidate's payload (for_each_neighbour_loading: the fields
+// its pair body reads) together with its position, before the support test (1), or only for
+// candidates inside the support (0). One on the GPU, where the walks wait on load chains (index,
+// then position, then the fields: ncu, session 22, long-scoreboard stalls half of ForcePass's
+// cycles) and about 86 % of the candidates are inside anyway; zero on the CPU, whose cores
+// speculate past the test themselves.
+#ifndef BREACH_LIST_PREFETCH
+#if defined(__CUDA_ARCH__)
+#define BREACH_LIST_PREFETCH 1
+#else
+#define BREACH_LIST_PREFETCH 0
+#endif
+#endif
+
 namespace breach {
 
 inline constexpr std::uint32_t kListOverflow = 0xFFFFFFFFu;
@@ -168,12 +182,17 @@ struct NodeSeesFluid {
 
 }  // namespace passes
 
-// Calls f(j, r_ij, r2) for the neighbours of sorted particle i (at position x) in one part,
-// exactly as for_each_neighbour_in(g, part, positions, x, f, ln) would, through the list when
-// there is one for i (lane ln.lane of ln.count takes every ln.count-th entry).
-template <class F>
-BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView& nl, int i, NeighbourPart part,
-                                     const Real4* positions, Vec3 x, F&& f, Lanes ln = {}) {
+// Calls f(j, r_ij, r2, x_j, load(j)) for the neighbours of sorted particle i (at position x)
+// in one part, exactly as for_each_neighbour_in(g, part, positions, x, ...) would, through the
+// list when there is one for i (lane ln.lane of ln.count takes every ln.count-th entry).
+// x_j is positions[j] as the walk loaded it (with its code), so that the pair body does not
+// load it again; load(j) returns what the pair body reads of neighbour j besides its position
+// (its velocity and density, its pressure...): with BREACH_LIST_PREFETCH the list walk issues
+// it together with the position load, before the support test, so that the two loads
+// overlap. The pairs, their order and the values f sees are the same either way.
+template <class Load, class F>
+BREACH_HD void for_each_neighbour_loading(const GridView& g, const NeighbourListView& nl, int i, NeighbourPart part,
+                                          const Real4* positions, Vec3 x, Load&& load, F&& f, Lanes ln = {}) {
   if (nl.index) {
     const std::uint32_t c = nl.count[i];
     if (c != kListOverflow) {
@@ -182,34 +201,62 @@ BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView&
       const std::uint32_t k1 = part == NeighbourPart::fluid ? n_fluid : n_total;
       const bool periodic = g.periodic_x | g.periodic_y | g.periodic_z;
       const std::uint32_t step = std::uint32_t(ln.count);
-      auto visit = [&](int j, const Real4& pj) {
+      // payload(): the preloaded value, or the load itself (BREACH_LIST_PREFETCH 0).
+      auto visit = [&](int j, const Real4& pj, auto&& payload) {
         Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
         if (periodic) d = wrap_separation(g, d);
         const real r2 = norm2(d);
-        if (r2 <= g.support2 && r2 >= real(1e-18)) f(j, d, r2);
+        if (r2 <= g.support2 && r2 >= real(1e-18)) f(j, d, r2, pj, payload());
       };
       std::uint32_t k = k0 + std::uint32_t(ln.lane);
 #if BREACH_LIST_PAIRS_PER_ITERATION >= 2
-      // Two candidates per iteration: both indices, then both positions are loaded before
-      // either pair body runs, so a thread has two load chains in flight (the walks are
-      // latency-bound: few warps per scheduler at 10^5 particles). The pairs reach f in the
-      // same order as one at a time, so the sums are unchanged.
+      // Two candidates per iteration: both indices, then both positions (and payloads) are
+      // loaded before either pair body runs, so a thread has two load chains in flight (the
+      // walks are latency-bound: few warps per scheduler at 10^5 particles). The pairs reach
+      // f in the same order as one at a time, so the sums are unchanged.
       for (; k + step < k1; k += 2 * step) {
         const int j0 = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k, nl.stride)]);
         const int j1 = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k + step, nl.stride)]);
         const Real4 p0 = positions[j0], p1 = positions[j1];
-        visit(j0, p0);
-        visit(j1, p1);
+#if BREACH_LIST_PREFETCH
+        const auto q0 = load(j0);
+        const auto q1 = load(j1);
+        visit(j0, p0, [&] { return q0; });
+        visit(j1, p1, [&] { return q1; });
+#else
+        visit(j0, p0, [&] { return load(j0); });
+        visit(j1, p1, [&] { return load(j1); });
+#endif
       }
 #endif
       for (; k < k1; k += step) {
         const int j = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k, nl.stride)]);
-        visit(j, positions[j]);
+        const Real4 pj = positions[j];
+#if BREACH_LIST_PREFETCH
+        const auto q = load(j);
+        visit(j, pj, [&] { return q; });
+#else
+        visit(j, pj, [&] { return load(j); });
+#endif
       }
       return;
     }
   }
-  for_each_neighbour_in(g, part, positions, x, f, ln);
+  for_each_neighbour_in(g, part, positions, x, [&](int j, Vec3 d, real r2) {
+    const Real4 pj = positions[j];
+    f(j, d, r2, pj, load(j));
+  }, ln);
+}
+
+// No payload: f(j, r_ij, r2).
+struct NoPayload {
+  BREACH_HD NoPayload operator()(int) const { return {}; }
+};
+template <class F>
+BREACH_HD void for_each_neighbour_of(const GridView& g, const NeighbourListView& nl, int i, NeighbourPart part,
+                                     const Real4* positions, Vec3 x, F&& f, Lanes ln = {}) {
+  for_each_neighbour_loading(g, nl, i, part, positions, x, NoPayload{},
+                             [&](int j, Vec3 d, real r2, const Real4&, NoPayload) { f(j, d, r2); }, ln);
 }
 
 // Whether i's list proves that no fluid particle lies within the support of its query point:

@@ -180,6 +180,13 @@ BREACH_HD real pair_shear_rate(Vec3 vij, Vec3 r, real r2) {
 // for none of the three, engine.h select_force) the pair body is the lean one every
 // DualSPHysics-like scene needs; the sums it drops are the only difference, so results are
 // unchanged.
+// What the force pass reads of a neighbour besides its position, loaded with it
+// (for_each_neighbour_loading, core/neighbours/neighbour_list.h).
+struct ForcePayload {
+  Real4 v;  // velocity, density
+  real p;   // pressure (PressurePass)
+};
+
 template <class Kernel, ViscosityKind Visc, DensityDiffusionKind Ddt, bool Extras = true>
 struct ForcePass {
   // 0: the default bound.
@@ -246,11 +253,10 @@ struct ForcePass {
     Vec3 acc_visc{0, 0, 0}, acc_visc_body{0, 0, 0};  // viscous_moments only: the viscous sum and its moment
     real visc_moment = 0;
 
-    auto pair = [&](int j, Vec3 r, real r2) {
-      const Real4 pj4 = pos[j];
+    auto pair = [&](int j, Vec3 r, real r2, const Real4& pj4, const ForcePayload& q) {
       const code_t cj = code_of(pj4);
       const bool fluid_j = is_fluid(cj);
-      const Real4 vj4 = vel_rho[j];
+      const Real4 vj4 = q.v;
       const real rho_j = vj4.w;
       const real rr = sqrtf(r2);
       const real fr = kernel.f(rr);
@@ -277,7 +283,7 @@ struct ForcePass {
         }
       }
 
-      const real p_j = press[j];
+      const real p_j = q.p;
       // A wall that takes its pressure from the fluid (mDBC, ghost) pushes and never pulls: in
       // a fluid-wall pair the pressures are floored at 0 (rule wall_pressure_no_tension).
       const bool no_tension = !fluid_j && p.rule.wall_pressure_no_tension;
@@ -377,8 +383,9 @@ struct ForcePass {
     };
     // Fluid neighbours for everyone; boundary neighbours only for fluid particles (a
     // boundary particle never interacts with another boundary particle).
-    for_each_neighbour_of(p.grid, p.nl, i, NeighbourPart::fluid, pos, xi, pair, ln);
-    if (fluid_i) for_each_neighbour_of(p.grid, p.nl, i, NeighbourPart::boundary, pos, xi, pair, ln);
+    auto load = [&](int j) { return ForcePayload{vel_rho[j], press[j]}; };
+    for_each_neighbour_loading(p.grid, p.nl, i, NeighbourPart::fluid, pos, xi, load, pair, ln);
+    if (fluid_i) for_each_neighbour_loading(p.grid, p.nl, i, NeighbourPart::boundary, pos, xi, load, pair, ln);
     if (ln.count > 1) {  // the lanes' partial sums (same arithmetic, another summation order)
       acc = lane_sum(acc, ln);
       drho = lane_sum(drho, ln);
@@ -446,9 +453,7 @@ BREACH_HD void velocity_gradient(const GridView& grid, const NeighbourListView& 
                                  Lanes ln = {}) {
   real gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
   real m_sum = 0;
-  auto term = [&](int j, Vec3 r, real r2) {
-    const Real4 pj4 = pos[j];
-    const Real4 vj4 = vel_rho[j];
+  auto term = [&](int j, Vec3 r, real r2, const Real4& pj4, const Real4& vj4) {
     const bool fluid_j = is_fluid(code_of(pj4));
     const real m_j = fluid_j ? mass_fluid : mass_bound;
     const real fr = kernel.f(sqrtf(r2));
@@ -461,8 +466,9 @@ BREACH_HD void velocity_gradient(const GridView& grid, const NeighbourListView& 
     gyx += vol * vji.y * gw.x; gyy += vol * vji.y * gw.y; gyz += vol * vji.y * gw.z;
     gzx += vol * vji.z * gw.x; gzy += vol * vji.z * gw.y; gzz += vol * vji.z * gw.z;
   };
-  for_each_neighbour_of(grid, nl, i, NeighbourPart::fluid, pos, xi, term, ln);
-  for_each_neighbour_of(grid, nl, i, NeighbourPart::boundary, pos, xi, term, ln);
+  auto load = [&](int j) { return vel_rho[j]; };
+  for_each_neighbour_loading(grid, nl, i, NeighbourPart::fluid, pos, xi, load, term, ln);
+  for_each_neighbour_loading(grid, nl, i, NeighbourPart::boundary, pos, xi, load, term, ln);
   if (ln.count > 1) {
     gxx = lane_sum(gxx, ln); gxy = lane_sum(gxy, ln); gxz = lane_sum(gxz, ln);
     gyx = lane_sum(gyx, ln); gyy = lane_sum(gyy, ln); gyz = lane_sum(gyz, ln);

@@ -200,6 +200,7 @@ struct RunSpec {
   std::string cell_cull = "off";          // on: queries skip cells out of reach; off: whole block
   int cuda_lanes = 0;                     // threads per particle in the CUDA force pass; 0 = auto
   int cuda_boundary_lanes = 0;            // threads per wall particle in the CUDA mDBC/ghost pass; 0 = auto
+  int cuda_contact_lanes = 0;             // threads per fluid particle in the CUDA wall-contact clamp; 0 = auto
   // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
   double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)
   double max_out_fraction = 0.01;         // fraction of fluid particles allowed to leave

@@ -430,7 +430,7 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   check_keys(r, {"dp", "t_end", "dt_fixed", "coef_dt_min", "max_steps", "backend", "density_band",
                  "max_out_fraction", "dt_collapse_steps", "checkpoint_interval", "neighbour_list", "neighbour_list_skin",
                  "neighbour_list_steps", "cell_reach",
-                 "cell_cull", "position_update", "cuda_lanes", "cuda_boundary_lanes"});
+                 "cell_cull", "position_update", "cuda_lanes", "cuda_boundary_lanes", "cuda_contact_lanes"});
   run.dp = req_number(r, "dp", Range::positive, "m");
   run.t_end = req_number(r, "t_end", Range::positive, "s");
   run.dt_fixed = opt_number(r, "dt_fixed", Range::positive, "s");
@@ -457,6 +457,11 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
     fail(r.get("cuda_boundary_lanes"), r.key("cuda_boundary_lanes"),
          fmt::format("expected 0 (auto) or a power of two up to 32 (1, 2, 4, 8, 16, 32), got {}",
                      run.cuda_boundary_lanes));
+  run.cuda_contact_lanes = static_cast<int>(opt_integer(r, "cuda_contact_lanes", 0, 32).value_or(0));
+  if (run.cuda_contact_lanes & (run.cuda_contact_lanes - 1))
+    fail(r.get("cuda_contact_lanes"), r.key("cuda_contact_lanes"),
+         fmt::format("expected 0 (auto) or a power of two up to 32 (1, 2, 4, 8, 16, 32), got {}",
+                     run.cuda_contact_lanes));
   static const Choices<const char*> updates{{"compensated", "compensated"}, {"plain", "plain"}};
   run.position_update = opt_choice(r, "position_update", updates).value_or("compensated");
   run.density_band = opt_number(r, "density_band", Range::positive, "").value_or(run.density_band);

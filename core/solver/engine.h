@@ -162,6 +162,9 @@ class Engine final : public EngineBase {
     boundary_lanes_ =
         breach::force_lanes(s_.cuda_boundary_lanes > 0 ? s_.cuda_boundary_lanes : s_.cuda_lanes,
                             std::int64_t(ps.n_wall + ps.n_body), Exec::resident_threads(), 3);
+    contact_lanes_ = Exec::resident_threads() > 0
+                         ? (s_.cuda_contact_lanes > 0 ? s_.cuda_contact_lanes : breach::contact_lanes(force_lanes_))
+                         : 1;
     cells_.reset(s_.domain, s_.support, n_, s_.cell_reach > 0 ? s_.cell_reach : Exec::cell_reach,
                  grid_skin(s_, use_list_), s_.cell_cull);
     if (use_list_) {
@@ -569,6 +572,7 @@ class Engine final : public EngineBase {
   bool neighbour_list_on() const override { return use_list_; }
   int force_lanes() const override { return force_lanes_; }
   int boundary_lanes() const override { return boundary_lanes_; }
+  int contact_lanes() const override { return contact_lanes_; }
   std::int64_t list_overflows() override {
     if (!use_list_) return 0;
     const auto c = nl_count_.download();
@@ -624,7 +628,7 @@ class Engine final : public EngineBase {
   // The no-penetration clamp after a position update (mDBC, ghost; physics.wall_contact).
   void wall_contact(const StepCoefficients& c) {
     if (!contact_count_.size()) return;
-    Exec::for_each_lanes(n_, force_lanes_, WallContactPass{grid(), neighbour_list(), real(s_.wall_contact_distance), real(s_.dp), c.bodies, ghost_.data(),
+    Exec::for_each_lanes(n_, contact_lanes_, WallContactPass{grid(), neighbour_list(), real(s_.wall_contact_distance), real(s_.dp), c.bodies, ghost_.data(),
                                        pos_.data(), vel_rho_.data(),
                                        vel_rho_prev_.size() ? vel_rho_prev_.data() : nullptr,
                                        contact_count_.data()});
@@ -911,6 +915,7 @@ class Engine final : public EngineBase {
   static constexpr int kLimitSlots = kDriftSlot + passes::DriftTerms::K;
   int force_lanes_ = 1;  // threads per particle in the force pass (force_lanes, setup.h)
   int boundary_lanes_ = 1;  // and in the boundary module's pass (MdbcPass, GhostPass): walkers are wall particles
+  int contact_lanes_ = 1;   // and in the wall-contact clamp (contact_lanes, setup.h)
   bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)
   bool corrector_pass_ = false;  // the next force pass is the Symplectic corrector's
   Buffer<Exec, Real4> shift_, pos_carry_;

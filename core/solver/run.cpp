@@ -246,6 +246,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   j["bytes_per_particle"] = engine->bytes_per_particle();
   j["force_pass_lanes"] = engine->force_lanes();
   j["boundary_pass_lanes"] = engine->boundary_lanes();
+  j["contact_pass_lanes"] = engine->contact_lanes();
   if (engine->neighbour_list_on()) {
     // Particles beyond the list's capacity take the cell-grid query (correct but slower);
     // counted over the last step's list.

@@ -90,6 +90,8 @@ INSTANTIATE_TEST_SUITE_P(
                                  "domain.max=[1.55,0.3,0.5]"},
         // The boundary modules' passes and their wall-contact clamp (boundaries/contact).
         std::vector<std::string>{"physics.boundary=mdbc"},
+        // The module's pass and the clamp with more lanes than the automatic choice.
+        std::vector<std::string>{"physics.boundary=mdbc", "run.cuda_boundary_lanes=8", "run.cuda_contact_lanes=16"},
         // Without the clamp: it takes the approach velocity off a particle closer than 0.25 dp
         // and leaves it on one just farther, a jump that a rounding difference can flip. Here
         // it flipped for one particle at the gate's face: the CPU against itself, cells of 2h
