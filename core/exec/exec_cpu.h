@@ -113,16 +113,6 @@ struct CpuExec {
     return s;
   }
 
-  // out[0..m) = the i in [0, n) whose flags[i] != 0, in increasing order; *count = m (this
-  // backend's memory, so that a kernel can read it without a host round trip).
-  static void select_flagged(std::int64_t n, const std::int32_t* flags, std::uint32_t* out, std::uint32_t* count,
-                             ReduceScratch&) {
-    std::uint32_t m = 0;
-    for (std::int64_t i = 0; i < n; ++i)
-      if (flags[i]) out[m++] = static_cast<std::uint32_t>(i);
-    *count = m;
-  }
-
   // Stable sort of (key, value) pairs by key, keys in [0, n_keys]. Counting sort: O(n).
   struct SortScratch {
     std::vector<std::uint32_t> count;

@@ -3,8 +3,6 @@
 
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_reduce.cuh>
-#include <cub/device/device_select.cuh>
-#include <thrust/iterator/counting_iterator.h>
 
 #include <limits>
 #include <new>
@@ -85,19 +83,6 @@ std::int64_t CudaExec::reduce_sum(const std::int32_t* a, std::int64_t n, ReduceS
   std::int64_t h = 0;
   to_host(&h, s.out, sizeof(h));
   return h;
-}
-
-void CudaExec::select_flagged(std::int64_t n, const std::int32_t* flags, std::uint32_t* out, std::uint32_t* count,
-                              ReduceScratch& s) {
-  if (n <= 0) {
-    fill_bytes(count, 0, sizeof(std::uint32_t));
-    return;
-  }
-  const thrust::counting_iterator<std::uint32_t> first(0);
-  std::size_t bytes = 0;
-  cub::DeviceSelect::Flagged(nullptr, bytes, first, flags, out, count, (int)n);
-  s.ensure(bytes);
-  cuda_check(cub::DeviceSelect::Flagged(s.temp, bytes, first, flags, out, count, (int)n), "select flagged");
 }
 
 CudaExec::SortScratch::~SortScratch() {

@@ -163,10 +163,6 @@ struct CudaExec {
   };
   static real reduce_max(const real* a, std::int64_t n, ReduceScratch& s);
   static std::int64_t reduce_sum(const std::int32_t* a, std::int64_t n, ReduceScratch& s);
-  // out[0..m) = the i in [0, n) whose flags[i] != 0, in increasing order; *count = m, in
-  // device memory (kernels read it there: no host round trip). CUB's DeviceSelect.
-  static void select_flagged(std::int64_t n, const std::int32_t* flags, std::uint32_t* out, std::uint32_t* count,
-                             ReduceScratch& s);
 
   struct SortScratch {
     void* temp = nullptr;

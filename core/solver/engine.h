@@ -77,43 +77,6 @@ struct TermsThenUpdate {
   }
 };
 
-// The walkers of the boundary module's pass and of the wall-contact clamp, as flags for
-// Exec::select_flagged after each sort: wall particles (the module's pass acts on nothing
-// else), and the particles that are not walls and, with a list, hold a wall candidate in it
-// (the clamp walks wall candidates only, so a particle without any does nothing while the
-// list serves). Their passes launch over these indices (OverIndices) instead of over every
-// particle: at 10^5 particles most threads of a launch over all of them only found out
-// that they had nothing to do (session 22, tests/benchmarks/README.md).
-struct WallFlag {
-  const Real4* pos;
-  std::int32_t* flag;
-  BREACH_HD void operator()(int i) const { flag[i] = is_boundary(code_of(pos[i])) ? 1 : 0; }
-};
-struct ContactFlag {
-  const Real4* pos;
-  NeighbourListView nl;  // or empty: every particle that is not a wall
-  std::int32_t* flag;
-  BREACH_HD void operator()(int i) const {
-    const code_t c = code_of(pos[i]);
-    bool walks = !is_boundary(c) && c != kOut;
-    if (walks && nl.index) {
-      const std::uint32_t k = nl.count[i];
-      walks = k == kListOverflow || (k >> 16) > (k & 0xFFFFu);
-    }
-    flag[i] = walks ? 1 : 0;
-  }
-};
-// f(index[k], ln) for the k < *count of an index list (count in device memory).
-template <class F>
-struct OverIndices {
-  const std::uint32_t* index;
-  const std::uint32_t* count;
-  F f;
-  BREACH_HD void operator()(int k, Lanes ln = {}) const {
-    if (static_cast<std::uint32_t>(k) < *count) f(static_cast<int>(index[k]), ln);
-  }
-};
-
 // How far the particles may have strayed from where the neighbour list was built
 // (neighbour_list.h, its drift check), in one reduction after a step: the largest
 // |x - x_build|^2 (minimum image on periodic axes; 3e38 for a particle whose code changed
@@ -297,13 +260,6 @@ class Engine final : public EngineBase {
       contact_count_.resize(n_);
       Exec::fill_bytes(contact_count_.data(), 0, contact_count_.bytes());
     }
-    // The walkers of the module's pass and the clamp (passes::WallFlag, ContactFlag): wall
-    // particles in walkers_[0, n_walls_), the clamp's in walkers_[n_walls_, n_).
-    if (uses_ghost_offsets(boundary_->prepare_kind())) {
-      n_walls_ = std::size_t(ps.n_wall + ps.n_body);
-      walkers_.resize(n_);
-      walker_count_.resize(2);
-    }
     select_force();
     sort_particles();
     initial_density();
@@ -329,8 +285,7 @@ class Engine final : public EngineBase {
                     nl_index_.bytes() + nl_count_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
-                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes() +
-                    walkers_.bytes();
+                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes();
     return n_ ? b / n_ : 0;
   }
 
@@ -581,12 +536,6 @@ class Engine final : public EngineBase {
       list_age_ = 0;
       if (s_.list_steps > 1) pos_build_.copy_from(pos_);
     }
-    if (walkers_.size()) {
-      Exec::for_each(n_, passes::WallFlag{pos_.data(), flags_.data()});
-      Exec::select_flagged(n_, flags_.data(), walkers_.data(), walker_count_.data(), reduce_scratch_);
-      Exec::for_each(n_, passes::ContactFlag{pos_.data(), neighbour_list(), flags_.data()});
-      Exec::select_flagged(n_, flags_.data(), walkers_.data() + n_walls_, walker_count_.data() + 1, reduce_scratch_);
-    }
     list_still_valid_ = false;
   }
 
@@ -702,8 +651,7 @@ class Engine final : public EngineBase {
                             pos_.data(), vel_rho_.data(),
                             vel_rho_prev_.size() ? vel_rho_prev_.data() : nullptr,
                             contact_count_.data()};
-    Exec::for_each_lanes(n_ - n_walls_, contact_lanes_,
-                         passes::OverIndices<WallContactPass>{walkers_.data() + n_walls_, walker_count_.data() + 1, w});
+    Exec::for_each_lanes(n_, contact_lanes_, w);
   }
 
   void initial_density() {
@@ -789,7 +737,7 @@ class Engine final : public EngineBase {
                            real(boundary_->options().condition_max)};
         m.nl = node_list();
         m.node_fluid = node_flags_ ? node_fluid_.data() : nullptr;
-        Exec::for_each_lanes(n_walls_, boundary_lanes_, passes::OverIndices<MdbcPass<Kernel>>{walkers_.data(), walker_count_.data(), m});
+        Exec::for_each_lanes(n_, boundary_lanes_, m);
       } else {  // ghost_particles; wall accelerations 0: Breach's motions are piecewise-constant velocities
         GhostPass<Kernel> gp{grid(), k, eos_(), real(s_.mass_fluid), s_.dim,
                              Vec3{real(s_.gravity[0]), real(s_.gravity[1]), real(s_.gravity[2])},
@@ -800,7 +748,7 @@ class Engine final : public EngineBase {
                              boundary_->options().inviscid_wall_velocity};
         gp.nl = node_list();
         gp.node_fluid = node_flags_ ? node_fluid_.data() : nullptr;
-        Exec::for_each_lanes(n_walls_, boundary_lanes_, passes::OverIndices<GhostPass<Kernel>>{walkers_.data(), walker_count_.data(), gp});
+        Exec::for_each_lanes(n_, boundary_lanes_, gp);
       }
     }
   }
@@ -995,10 +943,6 @@ class Engine final : public EngineBase {
   Buffer<Exec, Real4> shift_, pos_carry_;
   std::uint32_t list_capacity_ = 0;
   Buffer<Exec, std::int32_t> flags_, contact_count_;
-  // The module's pass's and the clamp's walkers (passes::WallFlag, ContactFlag), rebuilt with
-  // every sort; walker_count_ (device): how many of each. Only with mDBC or ghost walls.
-  Buffer<Exec, std::uint32_t> walkers_, walker_count_;
-  std::size_t n_walls_ = 0;
   Buffer<Exec, SymTensor> sps_;
   std::vector<Real4> ghost_by_id_;
   typename Exec::ReduceScratch reduce_scratch_;

@@ -300,8 +300,6 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
     b += 16;
   if (s.force_body >= 0) b += 16;        // force probe accumulator
   if (s.wall_contact_distance > 0) b += 4;  // the wall-contact clamp's counter
-  // mdbc / ghost: the walkers of the module's pass and of the clamp (Engine::walkers_)
-  if (uses_ghost_offsets(make_boundary_module(s.boundary, s.boundary_options)->prepare_kind())) b += 4;
   if (s.shifting != ShiftingKind::none) b += 16;  // grad C and div r of the shifting pass
   if (s.compensated_positions) b += 16;  // the positions' rounding remainders
   if (s.non_newtonian) {
