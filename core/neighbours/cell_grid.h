@@ -129,13 +129,18 @@ BREACH_HD bool candidate_in_support(const GridView& g, const Real4* positions, V
   return r2 <= g.support2 && r2 >= real(1e-18);
 }
 
-// Calls range(begin, end) for the candidate ranges [begin, end) of sorted particles of one
-// part (fluid or boundary) that a query at x visits, in the order of the walk below: rows of
-// cells (dz, then dy), each one contiguous range (non-periodic x) or its cells one by one
-// (periodic x). The nested loops, not CandidateRanges' flat index, are the form measured on
-// the H100 (no integer division per range).
-template <class R>
-BREACH_HD void for_each_candidate_range(const GridView& g, NeighbourPart part, Vec3 x, R&& range) {
+// Calls f(j, r_ij, r2) for every particle j of one part (fluid or boundary) with
+// 1e-18 <= |r_ij|^2 <= (2h)^2, where r_ij = x - x_j, candidate by candidate (the rows of
+// CandidateRanges in order, j ascending in each). `positions` are the sorted particle
+// positions (w = code). The nested loops, not CandidateRanges' flat index, are the form
+// measured on the H100 (no integer division per range).
+// With `ln` (Lanes, hd.h) this thread takes only candidates ln.lane, ln.lane + ln.count, ...
+// of each range: its share of a walk split over ln.count threads, in the same order.
+// r2_min: the self-exclusion bound (a particle at distance 0 is the query's own); 0 for a
+// query point that is not a particle (a ghost node), where a particle on the point counts.
+template <class F>
+BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
+                                         F&& f, Lanes ln = {}, real r2_min = real(1e-18)) {
   const std::uint32_t* cell_start = g.cell_start + (part == NeighbourPart::boundary ? g.n_cells : 0u);
   const int cx = cell_coord(x.x, g.origin.x, g.inv_cell.x, g.nx);
   const int cy = cell_coord(x.y, g.origin.y, g.inv_cell.y, g.ny);
@@ -147,7 +152,7 @@ BREACH_HD void for_each_candidate_range(const GridView& g, NeighbourPart part, V
   // at the sort, so now they are at least rc - (their displacement since the sort) away,
   // which is beyond the support while that displacement stays below 0.05 of the support
   // (0.1 h; a step moves a particle by at most about 0.02 CFL h). What is skipped would have
-  // failed the support test, so the calls and their order are those of the whole block.
+  // failed the test below, so the calls and their order are those of the whole block.
   // Everything culling needs is computed inside its branch, per row, so that the default
   // walk (no culling) holds no extra registers across the loops (GPU kernels run at the
   // register cap of __launch_bounds__).
@@ -200,32 +205,18 @@ BREACH_HD void for_each_candidate_range(const GridView& g, NeighbourPart part, V
         } else {
           x0 = x1 = (((cx + lo + r) % g.nx) + g.nx) % g.nx;
         }
-        range(cell_start[row + x0], cell_start[row + x1 + 1]);
+        const std::uint32_t begin = cell_start[row + x0];
+        const std::uint32_t end = cell_start[row + x1 + 1];
+        for (std::uint32_t j = begin + std::uint32_t(ln.lane); j < end; j += std::uint32_t(ln.count)) {
+          const Real4 pj = positions[j];
+          Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
+          if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
+          const real r2 = norm2(d);
+          if (r2 <= g.support2 && r2 >= r2_min) f(static_cast<int>(j), d, r2);
+        }
       }
     }
   }
-}
-
-// Calls f(j, r_ij, r2) for every particle j of one part (fluid or boundary) with
-// 1e-18 <= |r_ij|^2 <= (2h)^2, where r_ij = x - x_j, candidate by candidate (the ranges of
-// for_each_candidate_range in order, j ascending in each). `positions` are the sorted
-// particle positions (w = code).
-// With `ln` (Lanes, hd.h) this thread takes only candidates ln.lane, ln.lane + ln.count, ...
-// of each range: its share of a walk split over ln.count threads, in the same order.
-// r2_min: the self-exclusion bound (a particle at distance 0 is the query's own); 0 for a
-// query point that is not a particle (a ghost node), where a particle on the point counts.
-template <class F>
-BREACH_HD void for_each_neighbour_direct(const GridView& g, NeighbourPart part, const Real4* positions, Vec3 x,
-                                         F&& f, Lanes ln = {}, real r2_min = real(1e-18)) {
-  for_each_candidate_range(g, part, x, [&](std::uint32_t begin, std::uint32_t end) {
-    for (std::uint32_t j = begin + std::uint32_t(ln.lane); j < end; j += std::uint32_t(ln.count)) {
-      const Real4 pj = positions[j];
-      Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
-      if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
-      const real r2 = norm2(d);
-      if (r2 <= g.support2 && r2 >= r2_min) f(static_cast<int>(j), d, r2);
-    }
-  });
 }
 
 // The same calls in the same order, in batches: the thread first collects up to K

@@ -107,26 +107,16 @@ struct BuildNeighbourList {
   // has_ghost_node) lists the fluid around its node instead of around itself, for the mDBC
   // and ghost modules' pass; only where nothing walks from such a particle itself.
   const Real4* node = nullptr;
-  // ln: with ln.count > 1 (CUDA, Exec::for_each_lanes) the lanes of a group test consecutive
-  // candidates of each range together and write the hits in the order one thread would
-  // (build_lanes): the same list, with a particle's long walk (about 700 candidates in 3D)
-  // split over the group, for scenes of about 10^5 particles whose one-thread build is
-  // latency-bound (session 22, tests/benchmarks/README.md).
-  BREACH_HD void operator()(int i, Lanes ln = {}) const {
+  BREACH_HD void operator()(int i) const {
     const Real4 pi = pos[i];
     const code_t c = code_of(pi);
     if (c == kOut) {
-      if (ln.lane == 0) count[i] = 0;
+      count[i] = 0;
       return;
     }
     Vec3 x = xyz(pi);
     const bool at_node = node && !is_fluid(c) && has_ghost_node(node[i]);
     if (at_node) x = x + xyz(node[i]);
-#if defined(__CUDA_ARCH__)
-    if (ln.count > 1) return build_lanes(i, c, x, at_node, ln);
-#else
-    (void)ln;
-#endif
     std::uint32_t k = 0;
 #if defined(__CUDA_ARCH__)
     // This thread's block of 8 in shared memory (column threadIdx.x, so that the threads of a
@@ -163,43 +153,6 @@ struct BuildNeighbourList {
 #endif
     count[i] = (k > capacity || k > 0xFFFFu) ? kListOverflow : (n_fluid | (k << 16));
   }
-
-#if defined(__CUDA_ARCH__)
-  // The group's walk: every lane computes the same candidate ranges (same x, same grid), so
-  // all take the same number of iterations; in each, lane l tests candidate j0 + l, a ballot
-  // over the group gives the hits, and a hit's slot is the hits so far plus those of the
-  // lanes below it: the single-thread order exactly.
-  __device__ void build_lanes(int i, code_t c, Vec3 x, bool at_node, const Lanes& ln) const {
-    const unsigned below = ln.mask & ((1u << (threadIdx.x & 31)) - 1u);
-    std::uint32_t k = 0;  // candidates so far, the same in every lane
-    auto walk = [&](NeighbourPart part, real r2_min) {
-      for_each_candidate_range(g, part, x, [&](std::uint32_t begin, std::uint32_t end) {
-        for (std::uint32_t j0 = begin; j0 < end; j0 += std::uint32_t(ln.count)) {
-          const std::uint32_t j = j0 + std::uint32_t(ln.lane);
-          bool hit = false;
-          if (j < end) {
-            const Real4 pj = pos[j];
-            Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
-            if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
-            const real r2 = norm2(d);
-            hit = r2 <= g.support2 && r2 >= r2_min;
-          }
-          const unsigned hits = __ballot_sync(ln.mask, hit);
-          if (hit) {
-            const std::uint32_t slot = k + std::uint32_t(__popc(hits & below));
-            if (slot < capacity) index[list_slot(std::uint32_t(i), slot, stride)] = j;
-          }
-          k += std::uint32_t(__popc(hits));
-        }
-      });
-    };
-    // From a node the list also keeps a particle on the node (r = 0), as the walk above.
-    walk(NeighbourPart::fluid, at_node ? real(0) : real(1e-18));
-    const std::uint32_t n_fluid = k;
-    if (!at_node && (is_fluid(c) || boundary_pairs)) walk(NeighbourPart::boundary, real(1e-18));
-    if (ln.lane == 0) count[i] = (k > capacity || k > 0xFFFFu) ? kListOverflow : (n_fluid | (k << 16));
-  }
-#endif
 };
 
 // Wall particles whose own list is a list around themselves (boundary pairs: the strain-rate

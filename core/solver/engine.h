@@ -179,7 +179,6 @@ class Engine final : public EngineBase {
     boundary_lanes_ =
         breach::force_lanes(s_.cuda_boundary_lanes > 0 ? s_.cuda_boundary_lanes : s_.cuda_lanes,
                             std::int64_t(ps.n_wall + ps.n_body), Exec::resident_threads(), 3);
-    list_lanes_ = breach::force_lanes(s_.cuda_lanes, std::int64_t(n_), Exec::resident_threads());
     contact_lanes_ = Exec::resident_threads() > 0
                          ? (s_.cuda_contact_lanes > 0 ? s_.cuda_contact_lanes : breach::contact_lanes(force_lanes_))
                          : 1;
@@ -523,10 +522,9 @@ class Engine final : public EngineBase {
       // Node lists (neighbour_list.h): the module's pass walks the list from each wall
       // particle's ghost node, where no pass walks from the wall particle itself.
       list_at_nodes_ = uses_ghost_offsets(boundary_->prepare_kind()) && !boundary_pairs && ghost_.size();
-      Exec::for_each_lanes(n_, list_lanes_,
-                           passes::BuildNeighbourList{g, pos_.data(), nl_index_.data(), nl_count_.data(),
-                                                      std::uint32_t(n_), list_capacity_, boundary_pairs,
-                                                      list_at_nodes_ ? ghost_.data() : nullptr});
+      Exec::for_each(n_, passes::BuildNeighbourList{g, pos_.data(), nl_index_.data(), nl_count_.data(),
+                                                    std::uint32_t(n_), list_capacity_, boundary_pairs,
+                                                    list_at_nodes_ ? ghost_.data() : nullptr});
       list_boundary_pairs_ = boundary_pairs;
       // Walls that list around themselves: which ghost nodes see fluid (NodeSeesFluid).
       node_flags_ = uses_ghost_offsets(boundary_->prepare_kind()) && boundary_pairs && ghost_.size();
@@ -940,7 +938,6 @@ class Engine final : public EngineBase {
   int force_lanes_ = 1;  // threads per particle in the force pass (force_lanes, setup.h)
   int boundary_lanes_ = 1;  // and in the boundary module's pass (MdbcPass, GhostPass): walkers are wall particles
   int contact_lanes_ = 1;   // and in the wall-contact clamp (contact_lanes, setup.h)
-  int list_lanes_ = 1;      // and in the list build (every particle builds: force_lanes over n)
   bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)
   bool corrector_pass_ = false;  // the next force pass is the Symplectic corrector's
   Buffer<Exec, Real4> shift_, pos_carry_;

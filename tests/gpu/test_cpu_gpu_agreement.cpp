@@ -126,42 +126,6 @@ INSTANTIATE_TEST_SUITE_P(
         std::vector<std::string>{"run.neighbour_list=on", "run.neighbour_list_steps=10",
                                  "run.neighbour_list_skin=0.1", "physics.integrator=verlet"}));
 
-// The CUDA list build with lanes (a group of threads per particle, hits written in the order
-// one thread would find them: neighbour_list.h, build_lanes) against the one-thread build
-// (run.cuda_lanes = 1): every pair within 2h is listed after each of 60 steps of the 3D gate
-// with mDBC walls (node lists, reuse over steps), and both runs keep the same lists: the
-// builds happen at the same steps, and after 60 steps the two states agree as closely as the
-// summation orders of the force pass allow.
-TEST(CpuGpuList, BuildWithLanesListsEveryPair) {
-  if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
-  const Scene scene = read_scene(testing::case_path("gate3d_water.toml"),
-                                 {"run.dp=0.02", "run.dt_fixed=2e-4", "output.snapshot_interval=0",
-                                  "physics.boundary=mdbc"});
-  const ParticleSet ps = build_particles(scene);
-  SolverSetup lanes = make_setup(scene, ps), one = lanes;
-  lanes.cuda_lanes = 4;
-  one.cuda_lanes = 1;
-  auto a = make_engine("cuda", lanes, ps), b = make_engine("cuda", one, ps);
-  ASSERT_EQ(a->force_lanes(), 4);
-  std::int64_t missing_a = 0, missing_b = 0;
-  for (int k = 0; k < 60; ++k) {
-    a->step();
-    b->step();
-    missing_a += a->list_missing_pairs();
-    missing_b += b->list_missing_pairs();
-  }
-  EXPECT_EQ(missing_a, 0);
-  EXPECT_EQ(missing_b, 0);
-  EXPECT_EQ(a->list_builds(), b->list_builds());
-  EXPECT_EQ(a->list_overflows(), b->list_overflows());
-  const HostSnapshot x = a->snapshot(), y = b->snapshot();
-  double dv = 0;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    dv = std::max(dv, double(std::abs(x.velocity_density[i].x - y.velocity_density[i].x) +
-                             std::abs(x.velocity_density[i].z - y.velocity_density[i].z)));
-  EXPECT_LT(dv, 1e-4);  // m/s
-}
-
 // Non-Newtonian: every law, both shear-rate estimators and both stress forms, on the 3D
 // Carbopol gate scene with its [[material]] block replaced by the law's.
 struct LawCase {
