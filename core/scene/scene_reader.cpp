@@ -448,20 +448,17 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   run.neighbour_list_steps = opt_integer(r, "neighbour_list_steps", 1, 1000).value_or(run.neighbour_list_steps);
   static const Choices<const char*> culls{{"on", "on"}, {"off", "off"}};
   run.cell_cull = opt_choice(r, "cell_cull", culls).value_or("off");
-  run.cuda_lanes = static_cast<int>(opt_integer(r, "cuda_lanes", 0, 32).value_or(0));
-  if (run.cuda_lanes & (run.cuda_lanes - 1))
-    fail(r.get("cuda_lanes"), r.key("cuda_lanes"),
-         fmt::format("expected 0 (auto) or a power of two up to 32 (1, 2, 4, 8, 16, 32), got {}", run.cuda_lanes));
-  run.cuda_boundary_lanes = static_cast<int>(opt_integer(r, "cuda_boundary_lanes", 0, 32).value_or(0));
-  if (run.cuda_boundary_lanes & (run.cuda_boundary_lanes - 1))
-    fail(r.get("cuda_boundary_lanes"), r.key("cuda_boundary_lanes"),
-         fmt::format("expected 0 (auto) or a power of two up to 32 (1, 2, 4, 8, 16, 32), got {}",
-                     run.cuda_boundary_lanes));
-  run.cuda_contact_lanes = static_cast<int>(opt_integer(r, "cuda_contact_lanes", 0, 32).value_or(0));
-  if (run.cuda_contact_lanes & (run.cuda_contact_lanes - 1))
-    fail(r.get("cuda_contact_lanes"), r.key("cuda_contact_lanes"),
-         fmt::format("expected 0 (auto) or a power of two up to 32 (1, 2, 4, 8, 16, 32), got {}",
-                     run.cuda_contact_lanes));
+  // Threads per walk in a CUDA pass (Lanes, core/exec/hd.h): 0 (auto) or a power of two.
+  auto lanes = [&](const char* key) {
+    const int v = static_cast<int>(opt_integer(r, key, 0, 32).value_or(0));
+    if (v & (v - 1))
+      fail(r.get(key), r.key(key),
+           fmt::format("expected 0 (auto) or a power of two up to 32 (1, 2, 4, 8, 16, 32), got {}", v));
+    return v;
+  };
+  run.cuda_lanes = lanes("cuda_lanes");
+  run.cuda_boundary_lanes = lanes("cuda_boundary_lanes");
+  run.cuda_contact_lanes = lanes("cuda_contact_lanes");
   static const Choices<const char*> updates{{"compensated", "compensated"}, {"plain", "plain"}};
   run.position_update = opt_choice(r, "position_update", updates).value_or("compensated");
   run.density_band = opt_number(r, "density_band", Range::positive, "").value_or(run.density_band);

@@ -179,9 +179,9 @@ class Engine final : public EngineBase {
     boundary_lanes_ =
         breach::force_lanes(s_.cuda_boundary_lanes > 0 ? s_.cuda_boundary_lanes : s_.cuda_lanes,
                             std::int64_t(ps.n_wall + ps.n_body), Exec::resident_threads(), 3);
-    contact_lanes_ = Exec::resident_threads() > 0
-                         ? (s_.cuda_contact_lanes > 0 ? s_.cuda_contact_lanes : breach::contact_lanes(force_lanes_))
-                         : 1;
+    // The clamp's walkers are fluid particles, as the force pass's (auto: the same lanes).
+    contact_lanes_ = breach::force_lanes(s_.cuda_contact_lanes > 0 ? s_.cuda_contact_lanes : s_.cuda_lanes,
+                                         std::int64_t(ps.n_fluid), Exec::resident_threads());
     cells_.reset(s_.domain, s_.support, n_, s_.cell_reach > 0 ? s_.cell_reach : Exec::cell_reach,
                  grid_skin(s_, use_list_), s_.cell_cull);
     if (use_list_) {
@@ -937,7 +937,7 @@ class Engine final : public EngineBase {
   static constexpr int kLimitSlots = kDriftSlot + passes::DriftTerms::K;
   int force_lanes_ = 1;  // threads per particle in the force pass (force_lanes, setup.h)
   int boundary_lanes_ = 1;  // and in the boundary module's pass (MdbcPass, GhostPass): walkers are wall particles
-  int contact_lanes_ = 1;   // and in the wall-contact clamp (contact_lanes, setup.h)
+  int contact_lanes_ = 1;   // and in the wall-contact clamp (run.cuda_contact_lanes)
   bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)
   bool corrector_pass_ = false;  // the next force pass is the Symplectic corrector's
   Buffer<Exec, Real4> shift_, pos_carry_;

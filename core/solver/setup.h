@@ -93,7 +93,7 @@ struct SolverSetup {
   // (force_lanes). The CPU always uses one.
   int cuda_lanes = 0;
   int cuda_boundary_lanes = 0;  // run.cuda_boundary_lanes: the module pass's lanes; 0 = auto (boundary_lanes)
-  int cuda_contact_lanes = 0;   // run.cuda_contact_lanes: the wall-contact clamp's lanes; 0 = auto (contact_lanes)
+  int cuda_contact_lanes = 0;   // run.cuda_contact_lanes: the wall-contact clamp's lanes; 0 = auto (cuda_lanes' rule)
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
   // add_compensated); false: plain float32 additions.
@@ -147,11 +147,6 @@ inline int force_lanes(int requested, std::int64_t walkers, std::int64_t residen
   while (lanes < 4 && walkers * (2 * lanes) <= std::int64_t(waves) * resident) lanes *= 2;
   return lanes;
 }
-
-// Threads per fluid particle in the CUDA wall-contact clamp (boundaries/contact/wall_contact.h)
-// when run.cuda_contact_lanes is 0: its walks are those of the fluid near a wall, over wall
-// candidates only, with a light body and two values to exchange.
-inline int contact_lanes(int force_lanes) { return force_lanes; }
 
 inline bool uses_neighbour_list(const SolverSetup& s, bool backend_default) {
   return s.neighbour_list == NeighbourListMode::on ||
