@@ -9,7 +9,7 @@ function(breach_test_exe name label)
   endif()
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE breach_core GTest::gtest GTest::gtest_main)
-  target_compile_options(${name} PRIVATE ${BREACH_WARNINGS})
+  target_compile_options(${name} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${BREACH_WARNINGS}>)
   # One OpenMP thread per test: ctest -j runs tests side by side, and OpenMP threads that
   # outnumber the cores spin-wait through the many small parallel loops of a 2D scene
   # (20-40 k steps of a few hundred particles ran 5-10x slower with 2 threads per test
@@ -29,8 +29,17 @@ breach_test_exe(breach_validation_tests validation
   ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
 breach_test_exe(breach_stability_tests stability
   ${CMAKE_CURRENT_SOURCE_DIR}/stability/*.cpp)
-breach_test_exe(breach_gpu_tests gpu
-  ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
+# The gpu tests' own kernels (tests/gpu/*.cu) join with the CUDA backend only.
+set(BREACH_GPU_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
+if(BREACH_HAVE_CUDA)
+  list(APPEND BREACH_GPU_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cu)
+endif()
+breach_test_exe(breach_gpu_tests gpu ${BREACH_GPU_TEST_SOURCES})
+if(BREACH_HAVE_CUDA)
+  target_compile_options(breach_gpu_tests PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-std=c++20 --expt-relaxed-constexpr>)
+  # As breach_cuda: CMake 3.25 has no CUDA20 dialect flag, so -std=c++20 is passed above.
+  set_target_properties(breach_gpu_tests PROPERTIES CUDA_STANDARD_REQUIRED OFF)
+endif()
 
 # Command-line tests: the executable itself, as a user calls it.
 add_test(NAME cli.version COMMAND breach --version)

@@ -168,10 +168,11 @@ struct GhostPass {
       psum += (vol * w) * (pj + vj.w * dot(ga, r));
     }, ln);
     if (ln.count > 1) {
-      sys.lane_reduce(ln);
-      vsum = lane_sum(vsum, ln);
-      psum = lane_sum(psum, ln);
+      real extra[4] = {vsum.x, vsum.y, vsum.z, psum};
+      sys.lane_reduce_first(ln, extra);
       if (ln.lane != 0) return;
+      vsum = Vec3{extra[0], extra[1], extra[2]};
+      psum = extra[3];
     }
     const real shepard = sys.shepard();
     if (shepard < real(0.1)) {  // the node sees (almost) no fluid

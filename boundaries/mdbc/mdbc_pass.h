@@ -52,8 +52,17 @@ BREACH_HD bool mdbc_viscous_field(int slip) {
   return slip == int(MdbcSlip::no_slip_viscous) || slip == int(MdbcSlip::no_slip_wall);
 }
 
+#ifndef BREACH_CUDA_MIN_BLOCKS_MDBC
+#define BREACH_CUDA_MIN_BLOCKS_MDBC 6
+#endif
+
 template <class Kernel>
 struct MdbcPass {
+  // The CUDA launch bound (exec_cuda.cuh, MinBlocksPerSm): the registers of the node walk's
+  // loads in flight (kNodeWalkPairs): 80, none spilled, at 6 (at 7: 72 and spills). 5 (93)
+  // was faster at 107 k (26.7 against 28.6 us per pass) and slower at 1 M (2.13 against 2.09
+  // ms per step; H100, session 23).
+  static constexpr int cuda_min_blocks_per_sm = BREACH_CUDA_MIN_BLOCKS_MDBC;
   GridView grid;
   Kernel kernel;
   real mass_fluid, rho0;
@@ -88,7 +97,7 @@ struct MdbcPass {
     CorrectedSystem<1> sys(dim);
     Vec3 vsum{0, 0, 0};
     auto load = [&](int j) { return vel_rho[j]; };
-    for_each_neighbour_loading(grid, nl, i, NeighbourPart::fluid, pos, xg, load, [&](int, Vec3 r, real r2, const Real4&, const Real4& vj) {
+    for_each_neighbour_loading<kNodeWalkPairs>(grid, nl, i, NeighbourPart::fluid, pos, xg, load, [&](int, Vec3 r, real r2, const Real4&, const Real4& vj) {
       // r = x_g - x_j
       const real rr = sqrtf(r2);
       const real w = kernel.w(rr);
@@ -97,9 +106,10 @@ struct MdbcPass {
       vsum += (vol * w) * xyz(vj);
     }, ln);
     if (ln.count > 1) {
-      sys.lane_reduce(ln);
-      vsum = lane_sum(vsum, ln);
+      real extra[3] = {vsum.x, vsum.y, vsum.z};
+      sys.lane_reduce_first(ln, extra);
       if (ln.lane != 0) return;
+      vsum = Vec3{extra[0], extra[1], extra[2]};
     }
     const real shepard = sys.shepard();
     Real4 out = vel_rho[i];

@@ -29,6 +29,7 @@ namespace detail {
 inline constexpr int kBlockSize = 128;
 inline constexpr int kMinBlocksPerSm = BREACH_CUDA_MIN_BLOCKS_PER_SM;
 static_assert(kBlockSize == kNeighbourBatchThreads, "the neighbour batch (cell_grid.h) has one shared-memory column per thread of a block");
+static_assert(kBlockSize == kLaneScratchThreads, "lane_sum_first (hd.h) has one shared-memory column per thread of a block");
 // A loop body may ask for its own bound with `static constexpr int cuda_min_blocks_per_sm`
 // (> 0; ForcePass does for the viscous laws, whose pair body does not fit 72 registers).
 template <class F, class = void>

@@ -96,6 +96,67 @@ BREACH_HD Vec3 lane_sum(Vec3 v, const Lanes& l) { return Vec3{lane_sum(v.x, l), 
 BREACH_HD real lane_max(real v, const Lanes& l) { return lane_fold(v, l, LaneMax{}); }
 BREACH_HD real lane_min(real v, const Lanes& l) { return lane_fold(v, l, LaneMin{}); }
 BREACH_HD int lane_min(int v, const Lanes& l) { return lane_fold(v, l, LaneMin{}); }
+// The sums over the lanes of the group of N values, in the group's first lane only (the
+// others keep their partial sums): eight values at a time, each lane writes its values to
+// shared memory (a column per thread of a block of kLaneScratchThreads, the CUDA block size),
+// and lane 0 adds them in the butterfly's order, so it gets the bits lane_sum would give it.
+// Why not lane_sum: a warp shuffle over a group's mask is about a dozen instructions (nvcc 13,
+// sm_90: a check that the warp's groups agree on their masks, then the level loop), and the
+// boundary modules' passes reduce 23 to 40 values (ncu, session 23: a quarter of MdbcPass's
+// stall samples were in those reductions).
+inline constexpr int kLaneScratchThreads = 128;
+inline constexpr int kLaneScratchRows = 8;
+#if defined(__CUDACC__)
+// One scratch per block for every caller in a kernel (4 kB).
+__device__ __forceinline__ real (*lane_scratch())[kLaneScratchThreads] {
+  __shared__ real s[kLaneScratchRows][kLaneScratchThreads];
+  return s;
+}
+#endif
+template <int N>
+BREACH_HD void lane_sum_first(real (&v)[N], const Lanes& l) {
+#if defined(__CUDA_ARCH__)
+  if (l.count <= 1) return;
+  real(*s)[kLaneScratchThreads] = lane_scratch();
+  const int t = threadIdx.x;
+#pragma unroll
+  for (int c = 0; c < N; c += kLaneScratchRows) {
+#pragma unroll
+    for (int r = 0; r < kLaneScratchRows; ++r)
+      if (c + r < N) s[r][t] = v[c + r];
+    __syncwarp(l.mask);
+    if (l.lane == 0) {
+      if (l.count == 2) {
+#pragma unroll
+        for (int r = 0; r < kLaneScratchRows; ++r)
+          if (c + r < N) v[c + r] = v[c + r] + s[r][t + 1];
+      } else if (l.count == 4) {
+#pragma unroll
+        for (int r = 0; r < kLaneScratchRows; ++r)
+          if (c + r < N) v[c + r] = (v[c + r] + s[r][t + 2]) + (s[r][t + 1] + s[r][t + 3]);
+      } else if (l.count == 8) {
+#pragma unroll
+        for (int r = 0; r < kLaneScratchRows; ++r)
+          if (c + r < N)
+            v[c + r] = ((v[c + r] + s[r][t + 4]) + (s[r][t + 2] + s[r][t + 6])) +
+                       ((s[r][t + 1] + s[r][t + 5]) + (s[r][t + 3] + s[r][t + 7]));
+      } else {  // 16, 32: the butterfly's levels in place
+        for (int o = l.count >> 1; o > 0; o >>= 1)
+          for (int m = 0; m < o; ++m)
+#pragma unroll
+            for (int r = 0; r < kLaneScratchRows; ++r) s[r][t + m] = s[r][t + m] + s[r][t + m + o];
+#pragma unroll
+        for (int r = 0; r < kLaneScratchRows; ++r)
+          if (c + r < N) v[c + r] = s[r][t];
+      }
+    }
+    __syncwarp(l.mask);  // the scratch is free again
+  }
+#else
+  (void)v;
+  (void)l;
+#endif
+}
 BREACH_HD bool lane_any(bool v, const Lanes& l) {
 #if defined(__CUDA_ARCH__)
   return l.count > 1 ? __any_sync(l.mask, v) != 0 : v;

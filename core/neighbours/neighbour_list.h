@@ -49,6 +49,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "core/neighbours/cell_grid.h"
 
@@ -78,8 +79,31 @@
 #endif
 #endif
 
+// Whether the two-candidate list walk loads the next iteration's indices ahead of this
+// iteration's pair bodies (1, CUDA device code; it implies BREACH_LIST_PREFETCH) or at the top
+// of each iteration (0). The pairs and their order are the same either way.
+#ifndef BREACH_LIST_INDEX_AHEAD
+#if defined(__CUDA_ARCH__)
+#define BREACH_LIST_INDEX_AHEAD 1
+#else
+#define BREACH_LIST_INDEX_AHEAD 0
+#endif
+#endif
+#if BREACH_LIST_INDEX_AHEAD && !BREACH_LIST_PREFETCH
+#error "BREACH_LIST_INDEX_AHEAD needs BREACH_LIST_PREFETCH"
+#endif
+
+// Candidates per iteration of mDBC's node walk (MdbcPass: the Pairs of
+// for_each_neighbour_loading). H100, session 23 (tests/benchmarks/README.md): MdbcPass 28.6 us
+// against 29.4 with two at 107 k, and at 1 M 2.09 against 2.11 ms per step; GhostPass, whose
+// sums take more registers, was slower with four (37.2 against 32.7 us) and keeps two.
+#ifndef BREACH_NODE_WALK_PAIRS
+#define BREACH_NODE_WALK_PAIRS 4
+#endif
+
 namespace breach {
 
+inline constexpr int kNodeWalkPairs = BREACH_NODE_WALK_PAIRS;
 inline constexpr std::uint32_t kListOverflow = 0xFFFFFFFFu;
 inline constexpr std::uint32_t kListBlock = 8;  // candidates per block (one 32-byte sector)
 
@@ -190,9 +214,13 @@ struct NodeSeesFluid {
 // (its velocity and density, its pressure...): with BREACH_LIST_PREFETCH the list walk issues
 // it together with the position load, before the support test, so that the two loads
 // overlap. The pairs, their order and the values f sees are the same either way.
-template <class Load, class F>
+// Pairs (CUDA device code with BREACH_LIST_INDEX_AHEAD; 2 or 4): candidates per iteration
+// of a list walk before the two-at-a-time remainder; 4 for mDBC's node walk, whose few
+// walkers leave the schedulers idle (kNodeWalkPairs).
+template <int Pairs = 2, class Load, class F>
 BREACH_HD void for_each_neighbour_loading(const GridView& g, const NeighbourListView& nl, int i, NeighbourPart part,
                                           const Real4* positions, Vec3 x, Load&& load, F&& f, Lanes ln = {}) {
+  static_assert(Pairs == 2 || Pairs == 4, "two or four candidates per iteration");
   if (nl.index) {
     const std::uint32_t c = nl.count[i];
     if (c != kListOverflow) {
@@ -210,13 +238,52 @@ BREACH_HD void for_each_neighbour_loading(const GridView& g, const NeighbourList
       };
       std::uint32_t k = k0 + std::uint32_t(ln.lane);
 #if BREACH_LIST_PAIRS_PER_ITERATION >= 2
-      // Two candidates per iteration: both indices, then both positions (and payloads) are
-      // loaded before either pair body runs, so a thread has two load chains in flight (the
-      // walks are latency-bound: few warps per scheduler at 10^5 particles). The pairs reach
-      // f in the same order as one at a time, so the sums are unchanged.
+      // Several candidates per iteration (Pairs, then two): all their indices, then all their
+      // positions (and payloads) are loaded before any pair body runs, so a thread has that
+      // many load chains in flight (the walks are latency-bound: few warps per scheduler at
+      // 10^5 particles). The pairs reach f in the same order as one at a time, so the sums
+      // are unchanged.
+      auto index_at = [&](std::uint32_t kk) {
+        return static_cast<int>(nl.index[list_slot(std::uint32_t(i), kk, nl.stride)]);
+      };
+#if BREACH_LIST_INDEX_AHEAD
+      // The next iteration's indices are loaded before this iteration's pair bodies run, so
+      // that their latency (the lists are read from DRAM: tens of MB per pass) overlaps this
+      // iteration's position loads and arithmetic instead of starting the next chain.
+      auto pipelined = [&](auto width) {
+        constexpr int P = decltype(width)::value;
+        if (k + (P - 1) * step >= k1) return;
+        int j[P];
+#pragma unroll
+        for (int q = 0; q < P; ++q) j[q] = index_at(k + q * step);
+        for (;;) {
+          Real4 pj[P];
+          decltype(load(0)) payload[P];
+#pragma unroll
+          for (int q = 0; q < P; ++q) pj[q] = positions[j[q]];
+#pragma unroll
+          for (int q = 0; q < P; ++q) payload[q] = load(j[q]);
+          const std::uint32_t kn = k + P * step;
+          const bool more = kn + (P - 1) * step < k1;
+          int next[P] = {};
+          if (more) {
+#pragma unroll
+            for (int q = 0; q < P; ++q) next[q] = index_at(kn + q * step);
+          }
+#pragma unroll
+          for (int q = 0; q < P; ++q) visit(j[q], pj[q], [&] { return payload[q]; });
+          k = kn;
+          if (!more) return;
+#pragma unroll
+          for (int q = 0; q < P; ++q) j[q] = next[q];
+        }
+      };
+      if constexpr (Pairs > 2) pipelined(std::integral_constant<int, Pairs>{});
+      pipelined(std::integral_constant<int, 2>{});
+#else
       for (; k + step < k1; k += 2 * step) {
-        const int j0 = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k, nl.stride)]);
-        const int j1 = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k + step, nl.stride)]);
+        const int j0 = index_at(k);
+        const int j1 = index_at(k + step);
         const Real4 p0 = positions[j0], p1 = positions[j1];
 #if BREACH_LIST_PREFETCH
         const auto q0 = load(j0);
@@ -228,6 +295,7 @@ BREACH_HD void for_each_neighbour_loading(const GridView& g, const NeighbourList
         visit(j1, p1, [&] { return load(j1); });
 #endif
       }
+#endif
 #endif
       for (; k < k1; k += step) {
         const int j = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k, nl.stride)]);

@@ -186,16 +186,31 @@ struct CorrectedSystem {
     }
   }
 
-  // The sums of a walk split over lanes (Lanes, hd.h): every lane gets the whole sums.
-  BREACH_HD void lane_reduce(const Lanes& ln) {
+  // The sums of a walk split over lanes (Lanes, hd.h), and E more sums of the caller's
+  // alongside: the whole sums in the group's first lane only (lane_sum_first).
+  template <int E>
+  BREACH_HD void lane_reduce_first(const Lanes& ln, real (&extra)[E]) {
     if (ln.count <= 1) return;
+    real v[16 + 4 * K + E];
 #pragma unroll
     for (int row = 0; row < 4; ++row) {
 #pragma unroll
-      for (int col = 0; col < 4; ++col) a[row][col] = lane_sum(a[row][col], ln);
+      for (int col = 0; col < 4; ++col) v[4 * row + col] = a[row][col];
 #pragma unroll
-      for (int k = 0; k < K; ++k) b[row][k] = lane_sum(b[row][k], ln);
+      for (int k = 0; k < K; ++k) v[16 + K * row + k] = b[row][k];
     }
+#pragma unroll
+    for (int e = 0; e < E; ++e) v[16 + 4 * K + e] = extra[e];
+    lane_sum_first(v, ln);
+#pragma unroll
+    for (int row = 0; row < 4; ++row) {
+#pragma unroll
+      for (int col = 0; col < 4; ++col) a[row][col] = v[4 * row + col];
+#pragma unroll
+      for (int k = 0; k < K; ++k) b[row][k] = v[16 + K * row + k];
+    }
+#pragma unroll
+    for (int e = 0; e < E; ++e) extra[e] = v[16 + 4 * K + e];
   }
 
   // The condition number of the matrix made dimensionless with the length h (the gradient
@@ -204,8 +219,11 @@ struct CorrectedSystem {
     const int n = size();
     real s[4][4], rb[4][K];
     system(s, rb);
-    for (int r = 0; r < n; ++r)
-      for (int c = 0; c < n; ++c) s[r][c] = s[r][c] * (r > 0 ? h : real(1)) / (c > 0 ? h : real(1));
+#pragma unroll
+    for (int r = 0; r < 4; ++r)  // fixed bounds, so that s stays in registers (see solve_small_rhs)
+#pragma unroll
+      for (int c = 0; c < 4; ++c)
+        if (r < n && c < n) s[r][c] = s[r][c] * (r > 0 ? h : real(1)) / (c > 0 ? h : real(1));
     return condition_inf(s, n);
   }
 
