@@ -39,6 +39,13 @@
 #include "core/neighbours/neighbour_list.h"
 #include "core/time/integrators.h"
 
+// Candidates per iteration of the clamp's walk (for_each_neighbour_loading's Pairs). Four
+// (70 registers) took the pass to 17.9 against 18.4 us at 107 k and left the step's time
+// within noise (H100, session 23, validation/results/gpu-h100-2026-12-23-s23/ call 5): two.
+#ifndef BREACH_CONTACT_WALK_PAIRS
+#define BREACH_CONTACT_WALK_PAIRS 2
+#endif
+
 namespace breach {
 
 struct WallContactPass {
@@ -66,7 +73,7 @@ struct WallContactPass {
     Vec3 xs{0, 0, 0}, n{0, 0, 0};
     int wall = -1, best_j = 0x7fffffff;
     auto load = [&](int j) { return ghost[j]; };
-    for_each_neighbour_loading(grid, nl, i, NeighbourPart::boundary, pos, x, load, [&](int j, Vec3, real, const Real4& pj, const Real4& g) {
+    for_each_neighbour_loading<BREACH_CONTACT_WALK_PAIRS>(grid, nl, i, NeighbourPart::boundary, pos, x, load, [&](int j, Vec3, real, const Real4& pj, const Real4& g) {
       const real gl2 = g.x * g.x + g.y * g.y + g.z * g.z;
       if (gl2 == real(0)) return;
       const Vec3 s{pj.x + real(0.5) * g.x, pj.y + real(0.5) * g.y, pj.z + real(0.5) * g.z};

@@ -79,15 +79,18 @@ struct MdbcPass {
 
   // ln: this thread's share of the node's walk (Lanes, core/exec/hd.h); lane 0 writes.
   BREACH_HD void operator()(int i, Lanes ln = {}) const {
+    // The particle's position, ghost offset and list count are loaded together (none depends
+    // on another), so that a wet node's walk starts one load chain sooner.
     const Real4 p4 = pos[i];
+    const Real4 g4 = ghost[i];
+    const bool dry = node_sees_no_fluid(nl, node_fluid, i);
     const code_t c = code_of(p4);
     if (!is_boundary(c)) return;
     Vec3 v_wall{0, 0, 0};
     if (is_body(c)) v_wall = bodies.velocity[c - kBodyBase];
     if (viscous_velocity && ln.lane == 0) viscous_velocity[i] = Real4{v_wall.x, v_wall.y, v_wall.z, 0};  // unless set below
-    const Real4 g4 = ghost[i];
     if (!has_ghost_node(g4)) return;
-    if (node_sees_no_fluid(nl, node_fluid, i)) {  // the node sees no fluid: as the Shepard test below
+    if (dry) {  // the node sees no fluid: as the Shepard test below
       if (ln.lane == 0) vel_rho[i] = Real4{v_wall.x, v_wall.y, v_wall.z, rho0};
       return;
     }

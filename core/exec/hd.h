@@ -102,8 +102,8 @@ BREACH_HD int lane_min(int v, const Lanes& l) { return lane_fold(v, l, LaneMin{}
 // and lane 0 adds them in the butterfly's order, so it gets the bits lane_sum would give it.
 // Why not lane_sum: a warp shuffle over a group's mask is about a dozen instructions (nvcc 13,
 // sm_90: a check that the warp's groups agree on their masks, then the level loop), and the
-// boundary modules' passes reduce 23 to 40 values (ncu, session 23: a quarter of MdbcPass's
-// stall samples were in those reductions).
+// boundary modules' passes reduce 23 to 40 values (ncu, session 23: 22 % of MdbcPass's stall
+// samples were in those reductions; validation/scripts/ncu_sass_stalls.py).
 inline constexpr int kLaneScratchThreads = 128;
 inline constexpr int kLaneScratchRows = 8;
 #if defined(__CUDACC__)

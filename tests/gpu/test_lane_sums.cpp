@@ -34,12 +34,15 @@ TEST(LaneSums, ScratchSumsMatchTheShuffleButterflyBitForBit) {
       for (int k = 0; k < r.values_per_thread; ++k) {
         const float a = r.by_shuffle[g * r.values_per_thread + k], b = r.by_scratch[g * r.values_per_thread + k];
         EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << lanes << " lanes, group " << g << ", value " << k << ": " << a << " against " << b;
-        double serial = 0;  // the plain left-to-right sum, to show the test can tell orders apart
-        for (int l = 0; l < lanes; ++l) serial += double(v[(g * lanes + l) * r.values_per_thread + k]);
-        float s = 0;
+        double serial = 0, magnitude = 0;  // the sum in double, and the size of its round-off in float
+        for (int l = 0; l < lanes; ++l) {
+          serial += double(v[(g * lanes + l) * r.values_per_thread + k]);
+          magnitude += std::abs(double(v[(g * lanes + l) * r.values_per_thread + k]));
+        }
+        float s = 0;  // the plain left-to-right sum, to show the test can tell orders apart
         for (int l = 0; l < lanes; ++l) s += v[(g * lanes + l) * r.values_per_thread + k];
         order_shows += s != a;
-        EXPECT_NEAR(a, serial, 1e-5 * (1 + std::abs(serial))) << lanes << " lanes, group " << g;
+        EXPECT_NEAR(a, serial, 6e-8 * lanes * magnitude) << lanes << " lanes, group " << g;  // a sum at all
         ++compared;
       }
     }
