@@ -144,7 +144,8 @@ BREACH_HD void lane_sum_first(real (&v)[N], const Lanes& l) {
         for (int o = l.count >> 1; o > 0; o >>= 1)
           for (int m = 0; m < o; ++m)
 #pragma unroll
-            for (int r = 0; r < kLaneScratchRows; ++r) s[r][t + m] = s[r][t + m] + s[r][t + m + o];
+            for (int r = 0; r < kLaneScratchRows; ++r)
+              if (c + r < N) s[r][t + m] = s[r][t + m] + s[r][t + m + o];
 #pragma unroll
         for (int r = 0; r < kLaneScratchRows; ++r)
           if (c + r < N) v[c + r] = s[r][t];

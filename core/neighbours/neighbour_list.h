@@ -79,9 +79,10 @@
 #endif
 #endif
 
-// Whether the two-candidate list walk loads the next iteration's indices ahead of this
-// iteration's pair bodies (1, CUDA device code; it implies BREACH_LIST_PREFETCH) or at the top
-// of each iteration (0). The pairs and their order are the same either way.
+// Whether the list walk of several candidates per iteration loads the next iteration's
+// indices ahead of this iteration's pair bodies (1, CUDA device code; it implies
+// BREACH_LIST_PREFETCH) or at the top of each iteration (0, two candidates). The pairs and
+// their order are the same either way.
 #ifndef BREACH_LIST_INDEX_AHEAD
 #if defined(__CUDA_ARCH__)
 #define BREACH_LIST_INDEX_AHEAD 1
