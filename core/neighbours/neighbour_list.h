@@ -237,6 +237,9 @@ BREACH_HD void for_each_neighbour_loading(const GridView& g, const NeighbourList
         const real r2 = norm2(d);
         if (r2 <= g.support2 && r2 >= real(1e-18)) f(j, d, r2, pj, payload());
       };
+      auto index_at = [&](std::uint32_t kk) {
+        return static_cast<int>(nl.index[list_slot(std::uint32_t(i), kk, nl.stride)]);
+      };
       std::uint32_t k = k0 + std::uint32_t(ln.lane);
 #if BREACH_LIST_PAIRS_PER_ITERATION >= 2
       // Several candidates per iteration (Pairs, then two): all their indices, then all their
@@ -244,9 +247,6 @@ BREACH_HD void for_each_neighbour_loading(const GridView& g, const NeighbourList
       // many load chains in flight (the walks are latency-bound: few warps per scheduler at
       // 10^5 particles). The pairs reach f in the same order as one at a time, so the sums
       // are unchanged.
-      auto index_at = [&](std::uint32_t kk) {
-        return static_cast<int>(nl.index[list_slot(std::uint32_t(i), kk, nl.stride)]);
-      };
 #if BREACH_LIST_INDEX_AHEAD
       // The next iteration's indices are loaded before this iteration's pair bodies run, so
       // that their latency (the lists are read from DRAM: tens of MB per pass) overlaps this
@@ -299,7 +299,7 @@ BREACH_HD void for_each_neighbour_loading(const GridView& g, const NeighbourList
 #endif
 #endif
       for (; k < k1; k += step) {
-        const int j = static_cast<int>(nl.index[list_slot(std::uint32_t(i), k, nl.stride)]);
+        const int j = index_at(k);
         const Real4 pj = positions[j];
 #if BREACH_LIST_PREFETCH
         const auto q = load(j);
