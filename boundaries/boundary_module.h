@@ -81,8 +81,8 @@ struct BoundaryOptions {
   // ghost: the no-slip velocity continued as a quadratic (physics.noslip_extrapolation)
   bool quadratic_noslip = false;
   // ghost: the inviscid terms see the wall's velocity, not the free-slip one
-  // (physics.ghost_inviscid_velocity = "wall")
-  bool inviscid_wall_velocity = false;
+  // (physics.ghost_inviscid_velocity = "wall", the default; false: "free-slip")
+  bool inviscid_wall_velocity = true;
   // mdbc, ghost: the Symplectic corrector reuses the predictor's boundary values
   // (physics.boundary_update = "predictor")
   bool update_predictor_only = false;

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Breach: the boundary-module comparison of issue 6, in one command:
 #   bash validation/boundaries.sh [BUILD_DIR] [RUNS_DIR]
-# runs every benchmark scene with each module (DBC, mDBC, mDBC-ns, mDBC-nsv, ghost; ghost_wall when named in
-# MODULES) on the CPU (OMP_NUM_THREADS
+# runs every benchmark scene with each module (DBC, mDBC, mDBC-ns, mDBC-nsv, ghost, ghost-fs;
+# validation/module_sets.sh) on the CPU (OMP_NUM_THREADS
 # threads), skipping runs already complete in RUNS_DIR (default runs/boundaries), then writes
 # validation/boundaries.md with the figures in validation/results/boundaries/. About 45 min
 # on a 2-core machine; with a CUDA build, BACKEND=cuda runs them on the GPU. MODULES="dbc
@@ -35,7 +35,7 @@ launch() {  # run, or with JOBS > 1 in the background once fewer than JOBS are r
   while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
   run "$@" &
 }
-MODULES=${MODULES:-dbc mdbc mdbc_ns mdbc_nsv ghost}
+MODULES=${MODULES:-dbc mdbc mdbc_ns mdbc_nsv ghost ghost_fs}
 for m in $MODULES; do
   launch hydro_$m hydrostatic2d $m --set output.snapshot_interval=0.5
   launch hydro3d_$m hydrostatic3d $m --set output.snapshot_interval=0.5
@@ -55,7 +55,7 @@ wait
 if ls "$R"/*.failed > /dev/null 2>&1; then echo "runs failed: $(ls "$R"/*.failed)"; exit 1; fi
 [ "${TANK_RESOLUTION:-1}" = 1 ] && bash validation/tank_resolution.sh "${1:-build}"
 args() { for m in $MODULES; do printf '%s ' "$m=$R/$1_$m"; done; }
-label() { case $1 in dbc) echo DBC ;; mdbc) echo mDBC ;; mdbc_ns) echo mDBC-ns ;; mdbc_nsv) echo mDBC-nsv ;; ghost_wall) echo ghost-wall ;; *) echo "$1" ;; esac; }
+label() { case $1 in dbc) echo DBC ;; mdbc) echo mDBC ;; mdbc_ns) echo mDBC-ns ;; mdbc_nsv) echo mDBC-nsv ;; ghost_fs) echo ghost-fs ;; ghost_wall) echo ghost-wall ;; *) echo "$1" ;; esac; }
 ${PYTHON:-python3} validation/scripts/boundary_report.py --out "$OUT" --gate $(args gate) \
   --gate-water $(args gatew) --gate-carbopol $(args gatec) \
   --gate-thin $(for m in dbc mdbc; do [ -d "$R/gate12_$m" ] && printf '%s ' "$m=$R/gate12_$m"; done) \
@@ -118,12 +118,17 @@ ${PYTHON:-python3} validation/scripts/poiseuille_report.py --out "$OUT" \
   echo "continuity and artificial viscosity, the no-slip 2 v_wall - v_g in the viscous terms (DualSPHysics"
   echo "5.4's split, PHYSICS.md 7.2); mdbc_ns is the classic no-slip, 2 v_wall - v_g in every term"
   echo "(DualSPHysics' NN code, Breach's default until session 6); mdbc_nsv is \"no-slip-viscous\":"
-  echo "free-slip velocities in those inviscid terms, no-slip in the viscous ones, the ghost module's"
-  echo "rule (boundaries/mdbc/mdbc_pass.h)."
+  echo "free-slip velocities in those inviscid terms, no-slip in the viscous ones (boundaries/mdbc/mdbc_pass.h)."
+  echo "ghost is the ghost module with its default physics.ghost_inviscid_velocity = \"wall\": the wall's"
+  echo "own velocity in the inviscid terms, as mdbc (Adami et al. 2012); ghost-fs is Marrone et al.'s"
+  echo "free-slip velocity there (\"free-slip\", the default until session 24)."
   echo "The finite column's own effect on the slump front, in the thin-film model: under 1 %"
   echo "(validation/results/slump_lubrication.md)."
-  echo "The slump against resolution (dp 4, 3, 2.5 mm; ghost, ghost with the wall's inviscid velocity,"
-  echo "mDBC): every variant converges to Huppert within 1 % (validation/results/slump_convergence.md)."
+  echo "The slump against resolution (dp 4, 3, 2.5 mm; ghost with the free-slip and with the wall's"
+  echo "inviscid velocity, mDBC): every variant converges to Huppert within 1 %"
+  echo "(validation/results/slump_convergence.md, where ghost_wall is today's ghost default)."
+  echo "Issue 6's hydrostatic point (walls within 1 %, gaps within 0.6 dp) is read at dp <= 10 mm"
+  echo "(the resolution table: H / dp >= 20); at the main table's 20 mm the column is 10 particles deep."
   echo "Wall contacts: how often the no-penetration clamp of mDBC and ghost walls (physics.wall_contact,"
   echo "on by default; boundaries/contact/wall_contact.h) moved a fluid particle back to 0.25 dp off a"
   echo "wall over the run (summary.json); '-' where it is off (DBC). Wall seconds are of this one run on"

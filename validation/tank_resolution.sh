@@ -7,9 +7,8 @@
 # Writes validation/results/boundaries/tank_resolution.md (and .csv), which
 # validation/boundaries.sh includes. Runs already complete in RUNS_DIR (default
 # runs/tank_resolution) are kept. Environment:
-#   TANK_RUNS  "module:dp_mm ..." (default: every module at 10 mm; mdbc and ghost_wall also
-#              at 5 mm, the two that missed 1 % at 20 mm; the 5 mm runs first, the longest
-#              start first)
+#   TANK_RUNS  "module:dp_mm ..." (default: every module at 10 mm; mdbc and ghost also at 5 mm;
+#              the 5 mm runs first, the longest start first)
 #   JOBS       runs side by side, each with OMP_NUM_THREADS=1 (default: the number of cores,
 #              at most 2); BACKEND=cuda runs them one at a time on the GPU.
 # On this project's 2-core CPU machine the default set takes about an hour (10 mm: ~7 min a
@@ -20,7 +19,7 @@ B=${1:-build}/breach
 R=${2:-runs/tank_resolution}
 BACKEND=${BACKEND:-cpu}
 OUT=validation/results/boundaries
-TANK_RUNS=${TANK_RUNS:-"mdbc:5 ghost_wall:5 dbc:10 mdbc:10 mdbc_ns:10 mdbc_nsv:10 ghost:10 ghost_wall:10"}
+TANK_RUNS=${TANK_RUNS:-"mdbc:5 ghost:5 dbc:10 mdbc:10 mdbc_ns:10 mdbc_nsv:10 ghost:10 ghost_fs:10"}
 JOBS=${JOBS:-$(( $(nproc) < 2 ? $(nproc) : 2 ))}
 [ "$BACKEND" = cuda ] && JOBS=1
 mkdir -p "$R" "$OUT"

@@ -47,20 +47,25 @@
 //    physics' density band (run.density_band, default 0.3) anyway.
 //  * velocity, from the node's velocity v_g and the wall's velocity v_wall (the body's imposed
 //    velocity, 0 for fixed walls):
-//      inviscid terms (continuity, pressure, artificial viscosity): free-slip, stored in the
-//        particle's velocity:   v_b = v_g - 2 ((v_g - v_wall) . n) n
+//      inviscid terms (continuity, pressure, artificial viscosity), stored in the particle's
+//        velocity: the wall's own velocity v_b = v_wall (physics.ghost_inviscid_velocity =
+//        "wall", the default), or Marrone et al.'s free-slip ("free-slip"):
+//                               v_b = v_g - 2 ((v_g - v_wall) . n) n
 //      viscous terms (laminar, SPS, the non-Newtonian laws): no-slip, stored in the viscous
 //        velocity field (engine buffer, BoundaryPairRule::viscous_velocity_field):
 //                               v_b,visc = 2 v_wall - v_g
 //      (the field is null when no viscous term reads it, e.g. with artificial viscosity).
-//      physics.ghost_inviscid_velocity = "wall" gives the inviscid terms the wall's own
-//      velocity v_b = v_wall instead (Adami, Hu & Adams 2012; DualSPHysics 5.4's mDBC, Breach's
-//      mdbc_slip = "no-slip-wall"). Next to a no-slip wall the fluid's own continuation is
-//      odd in the tangential velocity and even in the normal one (u ~ s, w ~ s^2); the
-//      free-slip rule continues both the other way, and v_wall lies halfway between the two.
-//      Measured (validation/results/slump_convergence.md): the mirrored normal part makes a
-//      viscous slump's front run ahead at coarse dp and holds a resting tank's bed; neither
-//      rule meets both targets, so the default stays free-slip.
+//      The wall's velocity is Adami, Hu & Adams' (2012) rule and the split of DualSPHysics
+//      5.4's mDBC (Breach's mdbc_slip = "no-slip-wall"), so the two modules' defaults differ
+//      only in how the wall's pressure and no-slip velocity are found. Next to a no-slip wall
+//      the fluid's own continuation is odd in the tangential velocity and even in the normal
+//      one (u ~ s, w ~ s^2); the free-slip rule continues both the other way, and v_wall lies
+//      halfway between the two. Measured (validation/results/slump_convergence.md,
+//      validation/boundaries.md): with the free-slip rule's mirrored normal part a viscous
+//      slump's front runs +3.3 % ahead of Huppert at dp 4 mm (+1.4 % with "wall"); from the
+//      compressed hydrostatic start both rules hold the resting tank's walls within 1 %, "wall"
+//      the closer (0.76 / 0.82 % at 20 mm in 3D, against 0.84 / 0.84 %). The default was
+//      "free-slip" until session 24, when the compressed start removed the one case it won.
 //      The mirror continues a linear profile exactly but flips the sign of its curvature
 //      behind the wall. physics.noslip_extrapolation = "quadratic" continues the profile as a
 //      quadratic in the wall-normal coordinate s through v(0) = v_wall, v(d) = v_g and

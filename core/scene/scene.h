@@ -162,10 +162,10 @@ struct PhysicsSpec {
   // "mirror" (2 v_wall - v_g) or "quadratic" (boundaries/ghost/ghost_pass.h).
   std::string noslip_extrapolation = "mirror";
   // ghost only: the velocity the inviscid terms (continuity, artificial viscosity) see at a
-  // ghost, "free-slip" (Marrone et al. 2011: the node's velocity with its normal part
-  // mirrored) or "wall" (the wall's own velocity, as Adami et al. 2012 and DualSPHysics 5.4's
-  // mDBC; boundaries/ghost/ghost_pass.h).
-  std::string ghost_inviscid_velocity = "free-slip";
+  // ghost, "wall" (the default since session 24: the wall's own velocity, as Adami et al. 2012
+  // and mDBC's default no-slip-wall split) or "free-slip" (Marrone et al. 2011: the node's
+  // velocity with its normal part mirrored); boundaries/ghost/ghost_pass.h.
+  std::string ghost_inviscid_velocity = "wall";
   // mdbc and ghost: when the module recomputes its boundary values from the fluid,
   // "every-pass" (before each force pass) or "predictor" (Symplectic only: before the
   // predictor's force pass; the corrector's reuses them, as DualSPHysics 5.4 does with its

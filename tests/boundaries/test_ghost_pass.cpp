@@ -271,8 +271,9 @@ TEST(GhostPass, MovingAcceleratingBody) {
 }
 
 TEST(GhostPass, WallInviscidVelocityIsTheBodyVelocity) {
-  // physics.ghost_inviscid_velocity = "wall": the particle's (inviscid) velocity is the body's
-  // own v_w; pressure, density and the no-slip field are those of the free-slip default.
+  // physics.ghost_inviscid_velocity = "wall" (the scene default): the particle's (inviscid)
+  // velocity is the body's own v_w; pressure, density and the no-slip field are those of the
+  // free-slip rule (GhostPass's own default, false).
   GhostCase s = moving_bed_3d();
   const Result ref = run(s);
   s.wall_inviscid = true;

@@ -105,8 +105,9 @@ INSTANTIATE_TEST_SUITE_P(
         // system at every ghost node) and the normalised Morris term of the Newtonian fluid.
         std::vector<std::string>{"physics.boundary=ghost", "physics.viscosity=laminar",
                                  "physics.noslip_extrapolation=quadratic", "physics.viscous_moments=normalised"},
-        // Ghosts whose inviscid terms see the wall velocity (physics.ghost_inviscid_velocity).
-        std::vector<std::string>{"physics.boundary=ghost", "physics.ghost_inviscid_velocity=wall"},
+        // Ghosts whose inviscid terms see Marrone et al.'s free-slip velocity
+        // (physics.ghost_inviscid_velocity; the default is the wall's velocity).
+        std::vector<std::string>{"physics.boundary=ghost", "physics.ghost_inviscid_velocity=free-slip"},
         // The corrector reusing the predictor's boundary values (physics.boundary_update).
         std::vector<std::string>{"physics.boundary=mdbc", "physics.boundary_update=predictor"},
         std::vector<std::string>{"physics.boundary=ghost", "physics.boundary_update=predictor"},

@@ -170,8 +170,10 @@ TEST(Hydrostatic, Tank3DWithDbc) {
 // The 3D tank of issue 6 (dp 0.02 m, 1 s, h = sqrt(3) dp: the kernel's gradient moment is
 // 0.9975 here, so the fluid's own discretisation error is small, unlike the 2D tank below).
 // Errors against rho g (H - z) with H the still-water height (the column's weight over the
-// bed). Ghosts: measured gap 0.50 dp, bed row within 0.84 %, first wall layer 0.84 % (the
-// lattice start: 0.85 % and 0.95 %).
+// bed). Ghosts with the free-slip inviscid velocity (the default until session 24): measured
+// gap 0.50 dp, bed row within 0.84 %, first wall layer 0.84 % (the lattice start: 0.85 % and
+// 0.95 %); with the wall's velocity, today's default, 0.76 % and 0.82 % at 2 s
+// (validation/results/cpu-2026-12-18/hydrostatic_compressed_start.md).
 TEST(Hydrostatic, Tank3DWithGhostWithinOnePercent) {
   const Result r = run_tank("hydrostatic3d.toml", 0.15, 0.15, 0.3, {"physics.boundary=ghost"});
   expect_at_rest(r, 0.3);
@@ -215,7 +217,9 @@ TEST(Hydrostatic, Tank3DWithMdbcNoSlipViscousReported) {
 // surface's half-spacing (one run, one test: ctest starts each test in its own process).
 //
 // Issue 6's 1 % for the bed row's and the first wall layer's pressure against rho g (H - z):
-// measured (dp 0.02 m, 2 s, CPU) 0.89 % and 0.89 %, interior profile 0.69 %. From the lattice
+// measured (dp 0.02 m, 2 s, CPU) 0.89 % and 0.89 %, interior profile 0.69 %, with the free-slip
+// inviscid velocity; with the wall's velocity (the default since session 24) 0.77 % and 0.78 %
+// (validation/results/cpu-2026-12-18/hydrostatic_compressed_start.md). From the lattice
 // start (physics.initial_density = "hydrostatic") they were 1.40 %, 1.38 % and 1.16 %: the
 // error was the fluid's, not the wall's. A lattice of spacing dp with the hydrostatic density
 // gives each particle a volume m / rho smaller than its spacing, and the force pass then needs
