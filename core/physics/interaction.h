@@ -173,6 +173,26 @@ BREACH_HD real pair_shear_rate(Vec3 vij, Vec3 r, real r2) {
 #ifndef BREACH_CUDA_MIN_BLOCKS_VISCOUS
 #define BREACH_CUDA_MIN_BLOCKS_VISCOUS 5
 #endif
+// The non-Newtonian pass of the default route (NonNewtonianRoute::sph_morris, below).
+#ifndef BREACH_CUDA_MIN_BLOCKS_NN_SPH_MORRIS
+#define BREACH_CUDA_MIN_BLOCKS_NN_SPH_MORRIS 7
+#endif
+
+// Candidates per iteration of the fluid walks of the force pass and of the velocity gradient
+// (for_each_neighbour_loading's Pairs, 2 or 4; core/neighbours/neighbour_list.h). The pairs,
+// their order and the sums are the same at either.
+// The force pass's count applies to artificial viscosity; the viscous laws' pass, at 96
+// registers already, keeps two (four spill 82 B at 5 blocks per SM: nvcc 13, sm_90).
+#ifndef BREACH_FORCE_WALK_PAIRS
+#define BREACH_FORCE_WALK_PAIRS 2
+#endif
+#ifndef BREACH_RATE_WALK_PAIRS
+#define BREACH_RATE_WALK_PAIRS 2
+#endif
+// The strain-rate pass's launch bound (blocks per SM; 0: BREACH_CUDA_MIN_BLOCKS_PER_SM).
+#ifndef BREACH_CUDA_MIN_BLOCKS_RATE
+#define BREACH_CUDA_MIN_BLOCKS_RATE 0
+#endif
 
 // `Extras`: whether the pass carries the rarely-used per-pair sums: particle shifting's
 // grad C and div r, the force probe's share of one body, and the Morris form's viscous
@@ -187,13 +207,28 @@ struct ForcePayload {
   real p;   // pressure (PressurePass)
 };
 
-template <class Kernel, ViscosityKind Visc, DensityDiffusionKind Ddt, bool Extras = true>
+// The non-Newtonian force pass's route, fixed at compile time or read from the parameters:
+// `runtime` takes the shear rate (physics.shear_rate: SPH pass or per-pair FDA) and the viscous
+// form (Morris or constitutive) from InteractionParams; `sph_morris` is the default pair (the
+// SPH rate's per-particle viscosity in the Morris term), compiled without the other three
+// forms' code. The arithmetic is the same either way; the lean kernel takes 70 registers at 7
+// blocks per SM with none spilled, where the runtime one needs 118 (96 at 5 blocks; nvcc 13,
+// sm_90, `-Xptxas -v`). Other viscosity kinds ignore it.
+enum class NonNewtonianRoute { runtime, sph_morris };
+
+template <class Kernel, ViscosityKind Visc, DensityDiffusionKind Ddt, bool Extras = true,
+          NonNewtonianRoute Route = NonNewtonianRoute::runtime>
 struct ForcePass {
   // 0: the default bound.
+  static constexpr bool kSphMorris = Route == NonNewtonianRoute::sph_morris;
   static constexpr int cuda_min_blocks_per_sm =
-      (Visc == ViscosityKind::non_newtonian || Visc == ViscosityKind::laminar_sps) ? BREACH_CUDA_MIN_BLOCKS_VISCOUS
+      (Visc == ViscosityKind::non_newtonian && kSphMorris) ? BREACH_CUDA_MIN_BLOCKS_NN_SPH_MORRIS
+      : (Visc == ViscosityKind::non_newtonian || Visc == ViscosityKind::laminar_sps) ? BREACH_CUDA_MIN_BLOCKS_VISCOUS
       : Visc == ViscosityKind::artificial                                            ? BREACH_CUDA_MIN_BLOCKS_ARTIFICIAL
                                                                                       : 0;
+  // The route's two switches: constants for sph_morris, the scene's otherwise.
+  BREACH_HD bool fda() const { return kSphMorris ? false : p.fda != 0; }
+  BREACH_HD bool constitutive() const { return kSphMorris ? false : p.constitutive != 0; }
   InteractionParams p;
   Kernel kernel;
   const Real4* pos;
@@ -223,7 +258,7 @@ struct ForcePass {
       visc_dt[i] = 0;
       if (p.force_code != code_t(-2)) body_force[i] = Real4{0, 0, 0, 0};
       if constexpr (Visc == ViscosityKind::non_newtonian)
-        if (p.fda) nu_pair_max[i] = 0;
+        if (fda()) nu_pair_max[i] = 0;
       return;
     }
     const Vec3 xi = xyz(pi4);
@@ -238,9 +273,9 @@ struct ForcePass {
     if constexpr (Visc == ViscosityKind::laminar_sps) tau_i = sps[i];
     real mu_i = 0, nu_pair = 0;
     if constexpr (Visc == ViscosityKind::non_newtonian) {
-      if (fluid_i && !p.fda) {
+      if (fluid_i && !fda()) {
         mu_i = nu_i[i] * rho_i;
-        if (p.constitutive) tau_i = sps[i];
+        if (constitutive()) tau_i = sps[i];
       }
     }
 
@@ -312,11 +347,11 @@ struct ForcePass {
                                                : vij;
         const Vec3 acc_before_visc = acc;
         const real inv_rr = real(1) / (rho_i * rho_j);
-        if (!p.fda) {
+        if (!fda()) {
           // A wall neighbour: its own stress and viscosity when its module extrapolates the
           // flow's velocity into it (no mirror), else the fluid particle's (DBC).
           const bool own = fluid_j || !p.rule.wall_velocity_mirror;
-          if (p.constitutive) acc += m_j * sym_dot(own ? sym_add(tau_i, sps[j]) : sym_add(tau_i, tau_i), gw);
+          if (constitutive()) acc += m_j * sym_dot(own ? sym_add(tau_i, sps[j]) : sym_add(tau_i, tau_i), gw);
           else {
             const real mu_j = own ? nu_i[j] * rho_j : mu_i;
             // Pair viscosity 2 mu_i mu_j / (mu_i + mu_j) (harmonic mean, Cleary 1998): across a
@@ -329,7 +364,7 @@ struct ForcePass {
         } else {
           const real mu_ij = p.law.apparent_viscosity(pair_shear_rate(vv, r, r2));
           nu_pair = rmax(nu_pair, mu_ij / rho_i);
-          if (p.constitutive) {
+          if (constitutive()) {
             // 2 mu_ij D_ij . grad W = mu_ij f (v + (v.r) r / (3 r^2)), D_ij traceless (PHYSICS.md 3.3;
             // DualSPHysics' form, which is not consistent: see rheology/conventions.md)
             acc += (m_j * mu_ij * inv_rr * fr) * (vv + (dot(vv, r) / (real(3) * r2)) * r);
@@ -384,7 +419,7 @@ struct ForcePass {
     // Fluid neighbours for everyone; boundary neighbours only for fluid particles (a
     // boundary particle never interacts with another boundary particle).
     auto load = [&](int j) { return ForcePayload{vel_rho[j], press[j]}; };
-    for_each_neighbour_loading(p.grid, p.nl, i, NeighbourPart::fluid, pos, xi, load, pair, ln);
+    for_each_neighbour_loading<(Visc == ViscosityKind::artificial ? BREACH_FORCE_WALK_PAIRS : 2)>(p.grid, p.nl, i, NeighbourPart::fluid, pos, xi, load, pair, ln);
     if (fluid_i) for_each_neighbour_loading(p.grid, p.nl, i, NeighbourPart::boundary, pos, xi, load, pair, ln);
     if (ln.count > 1) {  // the lanes' partial sums (same arithmetic, another summation order)
       acc = lane_sum(acc, ln);
@@ -424,7 +459,7 @@ struct ForcePass {
     if (Extras && p.shift && fluid_i) p.shift[i] = shift_off ? shift_blocked() : Real4{grad_c.x, grad_c.y, grad_c.z, div_r};
     if (Extras && p.force_code != code_t(-2)) body_force[i] = Real4{acc_body.x, acc_body.y, acc_body.z, 0};
     if constexpr (Visc == ViscosityKind::non_newtonian)
-      if (p.fda) nu_pair_max[i] = nu_pair;
+      if (fda()) nu_pair_max[i] = nu_pair;
   }
 };
 
@@ -467,7 +502,7 @@ BREACH_HD void velocity_gradient(const GridView& grid, const NeighbourListView& 
     gzx += vol * vji.z * gw.x; gzy += vol * vji.z * gw.y; gzz += vol * vji.z * gw.z;
   };
   auto load = [&](int j) { return vel_rho[j]; };
-  for_each_neighbour_loading(grid, nl, i, NeighbourPart::fluid, pos, xi, load, term, ln);
+  for_each_neighbour_loading<BREACH_RATE_WALK_PAIRS>(grid, nl, i, NeighbourPart::fluid, pos, xi, load, term, ln);
   for_each_neighbour_loading(grid, nl, i, NeighbourPart::boundary, pos, xi, load, term, ln);
   if (ln.count > 1) {
     gxx = lane_sum(gxx, ln); gxy = lane_sum(gxy, ln); gxz = lane_sum(gxz, ln);
@@ -487,6 +522,7 @@ BREACH_HD void velocity_gradient(const GridView& grid, const NeighbourListView& 
 // for the constitutive form, S_i = 2 mu_i D_i / rho_i^2. A pass before the force pass.
 template <class Kernel>
 struct StrainRatePass {
+  static constexpr int cuda_min_blocks_per_sm = BREACH_CUDA_MIN_BLOCKS_RATE;
   GridView grid;
   NeighbourListView nl;
   Kernel kernel;

@@ -201,6 +201,10 @@ struct RunSpec {
   int cuda_lanes = 0;                     // threads per particle in the CUDA force pass; 0 = auto
   int cuda_boundary_lanes = 0;            // threads per wall particle in the CUDA mDBC/ghost pass; 0 = auto
   int cuda_contact_lanes = 0;             // threads per fluid particle in the CUDA wall-contact clamp; 0 = auto
+  // "auto": the non-Newtonian force pass of the default route (SPH rate, Morris form) is the
+  // kernel compiled for it alone; "generic": the one that reads the route from its parameters
+  // (the same arithmetic; for A/B timing, engine.h pick_extras)
+  std::string force_route = "auto";
   // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
   double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)
   double max_out_fraction = 0.01;         // fraction of fluid particles allowed to leave

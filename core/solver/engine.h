@@ -753,7 +753,8 @@ class Engine final : public EngineBase {
     }
   }
 
-  template <class Kernel, ViscosityKind V, DensityDiffusionKind D, bool Extras>
+  template <class Kernel, ViscosityKind V, DensityDiffusionKind D, bool Extras,
+            NonNewtonianRoute Route = NonNewtonianRoute::runtime>
   static void run_force(Engine& e) {
     e.boundary_->prepare(PrepareContext{Exec::name, e.n_, e.grid(), e.pos_.data(), e.vel_rho_.data(), e.t_});
     Kernel k;
@@ -775,12 +776,16 @@ class Engine final : public EngineBase {
         passes::StrainRateLauncher<Exec, Kernel>::run(e, k);
     }
     Exec::for_each(e.n_, PressurePass{e.eos_(), e.vel_rho_.data(), e.press_.data()});
-    ForcePass<Kernel, V, D, Extras> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.press_.data(), e.sps_.data(),
+    ForcePass<Kernel, V, D, Extras, Route> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.press_.data(), e.sps_.data(),
                               e.nu_.data(), e.ace_drho_.data(), e.visc_dt_.data(), e.nu_.data(),
                               e.body_force_.data()};
     if constexpr (!Extras) {  // select_force's promise: none of the sums the lean pass drops is asked for
       if (f.p.shift || f.p.force_code != code_t(-2) || f.p.viscous_moments)
         throw std::logic_error("ForcePass without extras was picked for a scene that needs them");
+    }
+    if constexpr (Route == NonNewtonianRoute::sph_morris) {  // pick_extras' promise
+      if (f.p.fda || f.p.constitutive)
+        throw std::logic_error("the SPH-rate Morris force pass was picked for a scene with another route");
     }
     Exec::for_each_lanes(e.n_, e.force_lanes_, f);
   }
@@ -792,7 +797,14 @@ class Engine final : public EngineBase {
   }
   template <class Kernel, ViscosityKind V, DensityDiffusionKind D>
   ForceFn pick_extras() {
-    return force_extras() ? &run_force<Kernel, V, D, true> : &run_force<Kernel, V, D, false>;
+    if (force_extras()) return &run_force<Kernel, V, D, true>;
+    // The lean non-Newtonian pass of the default pair (SPH rate, Morris form) compiles without
+    // the other routes (NonNewtonianRoute, interaction.h): fewer registers, more blocks per SM.
+    if constexpr (V == ViscosityKind::non_newtonian) {
+      if (!s_.generic_force_route && s_.shear_rate == ShearRateKind::sph && s_.viscous_form == ViscousForm::morris)
+        return &run_force<Kernel, V, D, false, NonNewtonianRoute::sph_morris>;
+    }
+    return &run_force<Kernel, V, D, false>;
   }
   template <class Kernel, ViscosityKind V>
   ForceFn pick_ddt() {

@@ -205,6 +205,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.cell_cull = scene.run.cell_cull == "on";
   s.cuda_lanes = scene.run.cuda_lanes;
   s.cuda_boundary_lanes = scene.run.cuda_boundary_lanes;
+  s.generic_force_route = scene.run.force_route == "generic";
   s.cuda_contact_lanes = scene.run.cuda_contact_lanes;
   s.compensated_positions = scene.run.position_update == "compensated";
   s.neighbour_list = scene.run.neighbour_list == "on"    ? NeighbourListMode::on

@@ -1,0 +1,64 @@
+// The non-Newtonian force pass compiled for the default route (NonNewtonianRoute::sph_morris,
+// core/physics/interaction.h: the SPH shear rate's per-particle viscosity in the Morris term)
+// against the generic pass that reads the route from its parameters (run.force_route =
+// "generic"): the same arithmetic, so whole runs agree bit for bit on the CPU. The scenes,
+// both with the Herschel-Bulkley law: the gate with mDBC walls and Fourtakas diffusion, and the
+// periodic Carbopol channel with DBC walls and no diffusion.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <string>
+#include <vector>
+#include "core/scene/geometry.h"
+#include "core/scene/scene_reader.h"
+#include "core/solver/engine_base.h"
+#include "core/solver/setup.h"
+#include "tests/support/run_helpers.h"
+
+namespace breach {
+namespace {
+
+void expect_same_run(const std::string& file, std::vector<std::string> sets, int steps) {
+  sets.push_back("output.snapshot_interval=0");
+  std::vector<std::string> generic = sets;
+  generic.push_back("run.force_route=generic");
+  const Scene sa = read_scene(testing::case_path(file), sets);
+  const Scene sb = read_scene(testing::case_path(file), generic);
+  const ParticleSet ps = build_particles(sa);
+  const SolverSetup a_setup = make_setup(sa, ps), b_setup = make_setup(sb, ps);
+  ASSERT_FALSE(a_setup.generic_force_route);
+  ASSERT_TRUE(b_setup.generic_force_route);
+  ASSERT_TRUE(a_setup.non_newtonian) << file << ": the route concerns non-Newtonian scenes";
+  auto a = make_engine("cpu", a_setup, ps), b = make_engine("cpu", b_setup, ps);
+  for (int k = 0; k < steps; ++k) {
+    a->step();
+    b->step();
+  }
+  const EngineState x = a->save_state(), y = b->save_state();
+  ASSERT_EQ(x.id, y.id);
+  ASSERT_EQ(x.position.size(), y.position.size());
+  std::size_t differ = 0;
+  double vmax = 0;
+  for (std::size_t k = 0; k < x.position.size(); ++k) {
+    const Real4 p = x.position[k], q = y.position[k], v = x.velocity_density[k], w = y.velocity_density[k];
+    if (p.x != q.x || p.y != q.y || p.z != q.z || v.x != w.x || v.y != w.y || v.z != w.z || v.w != w.w) ++differ;
+    vmax = std::max(vmax, double(std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z)));
+  }
+  EXPECT_EQ(differ, 0u) << file;
+  EXPECT_EQ(x.time, y.time);
+  EXPECT_GT(vmax, 1e-5) << "the flow moved";
+}
+
+TEST(ForceRoute, CarbopolGateWithMdbcIsBitwiseTheGenericPass) {
+  expect_same_run("gate2d_carbopol.toml", {"run.dp=0.008", "physics.boundary=mdbc"}, 60);
+}
+TEST(ForceRoute, PeriodicCarbopolChannelIsBitwiseTheGenericPass) {
+  expect_same_run("poiseuille2d_carbopol.toml", {"run.dp=0.005"}, 60);
+}
+TEST(ForceRoute, SceneKeyIsReadAndChecked) {
+  const Scene scene = read_scene(testing::case_path("gate2d_carbopol.toml"), {"run.force_route=generic"});
+  EXPECT_EQ(scene.run.force_route, "generic");
+  EXPECT_THROW(read_scene(testing::case_path("gate2d_carbopol.toml"), {"run.force_route=fast"}), std::exception);
+}
+
+}  // namespace
+}  // namespace breach
