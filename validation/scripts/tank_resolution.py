@@ -9,7 +9,9 @@ fluid block's top), and the run's cost from summary.json. Writes DIR/tank_resolu
 DIR/tank_resolution.csv and prints the table. Issue 6 asks of mDBC and ghost walls a wall
 pressure error <= 1 % and a fluid-wall gap <= 0.6 dp."""
 import argparse
+import datetime
 import os
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -45,7 +47,16 @@ def main():
             "| bed gap (dp) | side gap (dp) | walls within 1 %, gaps within 0.6 dp | wall s | particle-steps/s | device |",
             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     os.makedirs(a.out, exist_ok=True)
-    open(os.path.join(a.out, "tank_resolution.md"), "w").write("\n".join(head + rows) + "\n")
+    # where and when the runs were made, for a report that includes this table later
+    rev = os.environ.get("BREACH_COMMIT", "")  # where the tree travels without .git (the device machine)
+    try:
+        rev = rev or subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                             cwd=os.path.dirname(os.path.abspath(__file__))).stdout.strip() or "unknown commit"
+    except OSError:
+        rev = "unknown commit"
+    devices = sorted({br.summary(item.split("=", 1)[1])["device"] for item in a.runs})
+    prov = f"Runs of {datetime.date.today().isoformat()}, {rev}, on {'; '.join(devices)}.\n\n"
+    open(os.path.join(a.out, "tank_resolution.md"), "w").write(prov + "\n".join(head + rows) + "\n")
     open(os.path.join(a.out, "tank_resolution.csv"), "w").write("\n".join(csv) + "\n")
     print("\n".join(head + rows))
 
