@@ -180,7 +180,9 @@ BREACH_HD real pair_shear_rate(Vec3 vij, Vec3 r, real r2) {
 
 // Candidates per iteration of the fluid walks of the force pass and of the velocity gradient
 // (for_each_neighbour_loading's Pairs, 2 or 4; core/neighbours/neighbour_list.h). The pairs,
-// their order and the sums are the same at either.
+// their order and the sums are the same at either. Four measured slower on an H100 (session 24,
+// tests/benchmarks/README.md): dsph_107k 0.237-0.242 ms per step against 0.232, the Carbopol
+// gate 1.436 against 1.360-1.379 (the strain-rate pass at 6 blocks per SM).
 // The force pass's count applies to artificial viscosity; the viscous laws' pass, at 96
 // registers already, keeps two (four spill 82 B at 5 blocks per SM: nvcc 13, sm_90).
 #ifndef BREACH_FORCE_WALK_PAIRS
@@ -211,9 +213,10 @@ struct ForcePayload {
 // `runtime` takes the shear rate (physics.shear_rate: SPH pass or per-pair FDA) and the viscous
 // form (Morris or constitutive) from InteractionParams; `sph_morris` is the default pair (the
 // SPH rate's per-particle viscosity in the Morris term), compiled without the other three
-// forms' code. The arithmetic is the same either way; the lean kernel takes 70 registers at 7
+// forms' code. The arithmetic is the same either way; the lean kernel takes 71 registers at 7
 // blocks per SM with none spilled, where the runtime one needs 118 (96 at 5 blocks; nvcc 13,
-// sm_90, `-Xptxas -v`). Other viscosity kinds ignore it.
+// sm_90, `-Xptxas -v`). H100, session 24: the 3D Carbopol gate at 300 k 1.362 ms per step
+// against 1.529-1.548 with the runtime kernel. Other viscosity kinds ignore it.
 enum class NonNewtonianRoute { runtime, sph_morris };
 
 template <class Kernel, ViscosityKind Visc, DensityDiffusionKind Ddt, bool Extras = true,
