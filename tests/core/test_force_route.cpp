@@ -5,7 +5,6 @@
 // both with the Herschel-Bulkley law: the gate with mDBC walls and Fourtakas diffusion, and the
 // periodic Carbopol channel with DBC walls and no diffusion.
 #include <gtest/gtest.h>
-#include <cmath>
 #include <string>
 #include <vector>
 #include "core/scene/geometry.h"
@@ -33,19 +32,7 @@ void expect_same_run(const std::string& file, std::vector<std::string> sets, int
     a->step();
     b->step();
   }
-  const EngineState x = a->save_state(), y = b->save_state();
-  ASSERT_EQ(x.id, y.id);
-  ASSERT_EQ(x.position.size(), y.position.size());
-  std::size_t differ = 0;
-  double vmax = 0;
-  for (std::size_t k = 0; k < x.position.size(); ++k) {
-    const Real4 p = x.position[k], q = y.position[k], v = x.velocity_density[k], w = y.velocity_density[k];
-    if (p.x != q.x || p.y != q.y || p.z != q.z || v.x != w.x || v.y != w.y || v.z != w.z || v.w != w.w) ++differ;
-    vmax = std::max(vmax, double(std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z)));
-  }
-  EXPECT_EQ(differ, 0u) << file;
-  EXPECT_EQ(x.time, y.time);
-  EXPECT_GT(vmax, 1e-5) << "the flow moved";
+  testing::expect_same_state(*a, *b, file, 1e-5);
 }
 
 TEST(ForceRoute, CarbopolGateWithMdbcIsBitwiseTheGenericPass) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -84,6 +85,26 @@ inline RunResult run_case_to_end(const std::string& file, std::vector<std::strin
     if (e.time() < s.t_end - 1e-9) return;
     at_end(e.snapshot(), s);
   }));
+}
+
+// Two engines that should be in the same state bit for bit (the same scene run two ways for
+// the same steps): their ids and times match, no particle's position, velocity or density
+// differs, and the flow moved (the largest |u| + |v| + |w| of `a` above v_moved, m/s), so that
+// the comparison is not of two states at rest.
+inline void expect_same_state(EngineBase& a, EngineBase& b, const std::string& what, double v_moved) {
+  const EngineState x = a.save_state(), y = b.save_state();
+  ASSERT_EQ(x.id, y.id) << what;
+  ASSERT_EQ(x.position.size(), y.position.size()) << what;
+  std::size_t differ = 0;
+  double vmax = 0;
+  for (std::size_t k = 0; k < x.position.size(); ++k) {
+    const Real4 p = x.position[k], q = y.position[k], v = x.velocity_density[k], w = y.velocity_density[k];
+    if (p.x != q.x || p.y != q.y || p.z != q.z || v.x != w.x || v.y != w.y || v.z != w.z || v.w != w.w) ++differ;
+    vmax = std::max(vmax, double(std::fabs(v.x) + std::fabs(v.y) + std::fabs(v.z)));
+  }
+  EXPECT_EQ(differ, 0u) << what;
+  EXPECT_EQ(x.time, y.time) << what;
+  EXPECT_GT(vmax, v_moved) << what << ": the flow moved";
 }
 
 }  // namespace breach::testing
