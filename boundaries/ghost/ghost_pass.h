@@ -64,8 +64,9 @@
 //      validation/boundaries.md): with the free-slip rule's mirrored normal part a viscous
 //      slump's front runs +3.3 % ahead of Huppert at dp 4 mm (+1.4 % with "wall"); from the
 //      compressed hydrostatic start both rules hold the resting tank's walls within 1 %, "wall"
-//      the closer (0.76 / 0.82 % at 20 mm in 3D, against 0.84 / 0.84 %). The default was
-//      "free-slip" until session 24, when the compressed start removed the one case it won.
+//      the closer at the bed (0.75 / 0.82 % at 20 mm in 3D, against 0.84 / 0.84 %), free-slip
+//      at the side wall (0.30 % against 0.63 %). The default was "free-slip" until session 24,
+//      when the compressed start removed the one target it alone met.
 //      The mirror continues a linear profile exactly but flips the sign of its curvature
 //      behind the wall. physics.noslip_extrapolation = "quadratic" continues the profile as a
 //      quadratic in the wall-normal coordinate s through v(0) = v_wall, v(d) = v_g and
