@@ -132,15 +132,18 @@ struct BuildNeighbourList {
   // has_ghost_node) lists the fluid around its node instead of around itself, for the mDBC
   // and ghost modules' pass; only where nothing walks from such a particle itself.
   const Real4* node = nullptr;
+  // A list of the nodes alone (walls that list around themselves have it besides their own;
+  // Engine::sort_particles): every particle without a ghost node gets an empty entry.
+  bool nodes_only = false;
   BREACH_HD void operator()(int i) const {
     const Real4 pi = pos[i];
     const code_t c = code_of(pi);
-    if (c == kOut) {
+    const bool at_node = c != kOut && node && !is_fluid(c) && has_ghost_node(node[i]);
+    if (c == kOut || (nodes_only && !at_node)) {
       count[i] = 0;
       return;
     }
     Vec3 x = xyz(pi);
-    const bool at_node = node && !is_fluid(c) && has_ghost_node(node[i]);
     if (at_node) x = x + xyz(node[i]);
     std::uint32_t k = 0;
 #if defined(__CUDA_ARCH__)

@@ -205,6 +205,10 @@ struct RunSpec {
   // kernel compiled for it alone; "generic": the one that reads the route from its parameters
   // (the same arithmetic; for A/B timing, engine.h pick_extras)
   std::string force_route = "auto";
+  // Walls that list around themselves (a non-Newtonian fluid behind mDBC or ghost walls):
+  // "auto" gives them a second list, around their ghost node, for the module's pass; "off"
+  // lets that pass walk the cell grid from the node (less memory; engine.h sort_particles)
+  std::string node_lists = "auto";
   // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
   double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)
   double max_out_fraction = 0.01;         // fraction of fluid particles allowed to leave

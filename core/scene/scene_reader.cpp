@@ -431,7 +431,7 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
                  "max_out_fraction", "dt_collapse_steps", "checkpoint_interval", "neighbour_list", "neighbour_list_skin",
                  "neighbour_list_steps", "cell_reach",
                  "cell_cull", "position_update", "cuda_lanes", "cuda_boundary_lanes", "cuda_contact_lanes",
-                 "force_route"});
+                 "force_route", "node_lists"});
   run.dp = req_number(r, "dp", Range::positive, "m");
   run.t_end = req_number(r, "t_end", Range::positive, "s");
   run.dt_fixed = opt_number(r, "dt_fixed", Range::positive, "s");
@@ -462,6 +462,8 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   run.cuda_contact_lanes = lanes("cuda_contact_lanes");
   static const Choices<const char*> routes{{"auto", "auto"}, {"generic", "generic"}};
   run.force_route = opt_choice(r, "force_route", routes).value_or("auto");
+  static const Choices<const char*> node_lists{{"auto", "auto"}, {"off", "off"}};
+  run.node_lists = opt_choice(r, "node_lists", node_lists).value_or("auto");
   static const Choices<const char*> updates{{"compensated", "compensated"}, {"plain", "plain"}};
   run.position_update = opt_choice(r, "position_update", updates).value_or("compensated");
   run.density_band = opt_number(r, "density_band", Range::positive, "").value_or(run.density_band);

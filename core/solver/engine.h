@@ -285,7 +285,8 @@ class Engine final : public EngineBase {
                     nl_index_.bytes() + nl_count_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
-                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes();
+                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes() +
+                    node_index_.bytes() + node_count_.bytes();
     return n_ ? b / n_ : 0;
   }
 
@@ -526,8 +527,25 @@ class Engine final : public EngineBase {
                                                     std::uint32_t(n_), list_capacity_, boundary_pairs,
                                                     list_at_nodes_ ? ghost_.data() : nullptr});
       list_boundary_pairs_ = boundary_pairs;
-      // Walls that list around themselves: which ghost nodes see fluid (NodeSeesFluid).
-      node_flags_ = uses_ghost_offsets(boundary_->prepare_kind()) && boundary_pairs && ghost_.size();
+      // Walls that list around themselves (the strain-rate pass walks from them): with
+      // run.node_lists = "auto" a second list, of the fluid around each ghost node, serves the
+      // module's pass as the node lists above do (the same candidates in the same order as the
+      // cell grid's walk from the node); with "off", which ghost nodes see fluid (NodeSeesFluid),
+      // and the pass walks the cell grid from the others. At 300 k (the Carbopol gate) the
+      // grid walk took 104 us per pass (H100, session 24).
+      const bool walls_list_themselves = uses_ghost_offsets(boundary_->prepare_kind()) && boundary_pairs && ghost_.size();
+      separate_node_lists_ = walls_list_themselves && s_.separate_node_lists;
+      node_flags_ = walls_list_themselves && !separate_node_lists_;
+      if (separate_node_lists_) {
+        if (node_count_.size() != n_) {
+          node_index_.resize(std::size_t(list_capacity_) * n_);
+          node_count_.resize(n_);
+        }
+        passes::BuildNeighbourList b{g, pos_.data(), node_index_.data(), node_count_.data(), std::uint32_t(n_),
+                                     list_capacity_, 0, ghost_.data()};
+        b.nodes_only = true;
+        Exec::for_each(n_, b);
+      }
       if (node_flags_) {
         if (node_fluid_.size() != n_) node_fluid_.resize(n_);
         Exec::for_each(n_, passes::NodeSeesFluid{g, pos_.data(), ghost_.data(), node_fluid_.data()});
@@ -586,7 +604,10 @@ class Engine final : public EngineBase {
     return NeighbourListView{nl_index_.data(), nl_count_.data(), std::uint32_t(n_), list_capacity_};
   }
   // The list for the module's pass from the ghost nodes, or an empty view (the cell grid).
-  NeighbourListView node_list() const { return list_at_nodes_ ? neighbour_list() : NeighbourListView{}; }
+  NeighbourListView node_list() const {
+    if (separate_node_lists_) return NeighbourListView{node_index_.data(), node_count_.data(), std::uint32_t(n_), list_capacity_};
+    return list_at_nodes_ ? neighbour_list() : NeighbourListView{};
+  }
   // Particles whose candidates overflowed the list's capacity (they use the cell grid).
   bool neighbour_list_on() const override { return use_list_; }
   int force_lanes() const override { return force_lanes_; }
@@ -594,9 +615,10 @@ class Engine final : public EngineBase {
   int contact_lanes() const override { return contact_lanes_; }
   std::int64_t list_overflows() override {
     if (!use_list_) return 0;
-    const auto c = nl_count_.download();
     std::int64_t k = 0;
-    for (auto x : c) k += x == kListOverflow;
+    for (auto x : nl_count_.download()) k += x == kListOverflow;
+    if (separate_node_lists_)
+      for (auto x : node_count_.download()) k += x == kListOverflow;
     return k;
   }
   std::int64_t list_builds() const override { return use_list_ ? list_builds_ : 0; }
@@ -605,18 +627,28 @@ class Engine final : public EngineBase {
   // pairs on the host: tests only). A fluid particle lists every neighbour; a wall particle
   // its fluid neighbours (and its wall neighbours with boundary pairs). Particles that
   // overflowed the list, and those that left the domain, are skipped.
+  // With separate node lists (separate_node_lists_), those are checked too: each wall
+  // particle with a ghost node must list the fluid around the node there.
   std::int64_t list_missing_pairs() override {
     if (!use_list_) return -1;
     const auto pos = pos_.download();
-    const auto idx = nl_index_.download();
-    const auto cnt = nl_count_.download();
-    const auto node = list_at_nodes_ ? ghost_.download() : std::vector<Real4>();
+    std::int64_t missing = list_missing_pairs_in(pos, nl_index_.download(), nl_count_.download(),
+                                                 list_at_nodes_ ? ghost_.download() : std::vector<Real4>(), false);
+    if (separate_node_lists_)
+      missing += list_missing_pairs_in(pos, node_index_.download(), node_count_.download(), ghost_.download(), true);
+    return missing;
+  }
+  // One list's missing pairs; nodes_only: the separate node lists (entries of the nodes alone).
+  std::int64_t list_missing_pairs_in(const std::vector<Real4>& pos, const std::vector<std::uint32_t>& idx,
+                                     const std::vector<std::uint32_t>& cnt, const std::vector<Real4>& node,
+                                     bool nodes_only) const {
     const GridView g = grid();
     std::int64_t missing = 0;
     std::vector<char> listed(n_, 0);
     for (std::size_t i = 0; i < n_; ++i) {
       const code_t ci = code_of(pos[i]);
       if (ci == kOut || cnt[i] == kListOverflow) continue;
+      if (nodes_only && (is_fluid(ci) || !has_ghost_node(node[i]))) continue;
       const std::uint32_t n_fluid = cnt[i] & 0xFFFFu, n_total = cnt[i] >> 16;
       for (std::uint32_t k = 0; k < n_total; ++k) listed[idx[list_slot(std::uint32_t(i), k, n_)]] = k < n_fluid ? 1 : 2;
       // A wall particle with node lists: the fluid around its ghost node.
@@ -935,11 +967,14 @@ class Engine final : public EngineBase {
   Buffer<Exec, Real4> viscous_vel_;  // the boundary module's no-slip velocities (rule viscous_velocity_field)
   Buffer<Exec, real> press_, visc_dt_, nu_, rate_, limits_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_, nl_index_, nl_count_, node_fluid_;
+  // The walls' second list, around their ghost nodes (separate_node_lists_; sort_particles).
+  Buffer<Exec, std::uint32_t> node_index_, node_count_;
   bool use_list_ = false;
   // The list's reuse (list_serves_next_step): the next step keeps the list and the sort.
   bool list_still_valid_ = false;
   int list_boundary_pairs_ = 0;
   bool node_flags_ = false;       // node_fluid_ holds NodeSeesFluid's flags for the current list
+  bool separate_node_lists_ = false;  // node_index_/node_count_ hold the lists around the ghost nodes
   bool list_at_nodes_ = false;    // wall particles with a ghost node list the fluid around it
   long list_age_ = 0;             // steps the current list has served
   std::int64_t list_builds_ = 0;  // sorts with a list build since the engine started

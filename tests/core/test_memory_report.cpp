@@ -31,6 +31,10 @@ TEST(MemoryReport, CheckEstimateEqualsEngineAllocation) {
       {"gate3d_water.toml", {"physics.boundary=ghost"}},
       {"gate3d_water.toml", {"physics.boundary=ghost", "physics.viscosity=laminar"}},
       {"gate3d_carbopol.toml", {"physics.boundary=ghost"}},
+      // walls that list around themselves: a second list around their nodes, or a flag per node
+      {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=mdbc"}},
+      {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=mdbc", "run.node_lists=off"}},
+      {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=ghost"}},
   };
   for (const auto& [file, sets] : cases) {
     std::vector<std::string> s = sets;
