@@ -321,8 +321,6 @@ class Engine final : public EngineBase {
       // looks at them (a NaN of the first pass is still there after the corrector).
       const double dt = dt_next_;
       Exec::fill_bytes(limits_.data(), 0, limits_.bytes());
-      pos0_.copy_from(pos_);
-      vel_rho0_.copy_from(vel_rho_);
       const StepCoefficients c = coefficients(dt);
       shift_pass_ = false;  // shifting is taken at n + 1/2 and applied by the corrector only
       force_(*this);

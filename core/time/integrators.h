@@ -152,31 +152,38 @@ struct VerletUpdate {
   }
 };
 
-// Symplectic position Verlet (Leimkuhler et al., as in DualSPHysics), predictor half.
+// Symplectic position Verlet (Leimkuhler et al., as in DualSPHysics), predictor half. It also
+// keeps the state at n for the corrector: pos0 = pos and vel_rho0 = vel_rho as it finds them,
+// which spares the step two device copies. For a boundary particle whose module's pass has
+// just set its values (mDBC nodes, ghost walls) vel_rho0 holds those values; the corrector's
+// density from them is overwritten by that pass before anything reads it, as the one from
+// the state before the pass was (the fluid's state is the same to the bit either way).
 struct SymplecticPredictor {
   StepCoefficients c;
-  const Real4* pos0;
-  const Real4* vel_rho0;
+  Real4* pos0;      // out: the positions at n
+  Real4* vel_rho0;  // out: the velocities and densities at n
   const Real4* ace_drho;
-  Real4* pos;
-  Real4* vel_rho;
+  Real4* pos;       // in: n; out: n + 1/2
+  Real4* vel_rho;   // in: n; out: n + 1/2
   const Real4* carry = nullptr;  // position rounding remainders (add_compensated), or null
   // physics.boundary_update = "predictor": the boundary values that the module's pass set
-  // before this step's first force pass stay for the corrector's (they are in vel_rho now;
-  // vel_rho0 holds the state before that pass). Every boundary particle (Marrone ghosts), or
-  // those with a ghost node (mDBC: g != 0; the others integrate continuity as DBC walls).
+  // before this step's first force pass stay for the corrector's (they are in vel_rho now).
+  // Every boundary particle (Marrone ghosts), or those with a ghost node (mDBC: g != 0; the
+  // others integrate continuity as DBC walls).
   bool keep_boundary = false;
   const Real4* keep_nodes = nullptr;
 
   BREACH_HD void operator()(int i) const {
-    const Real4 p0 = pos0[i];
+    const Real4 p0 = pos[i];
+    const Real4 v0 = vel_rho[i];
+    pos0[i] = p0;  // every particle, those out of the domain too: the corrector reads their code here
+    vel_rho0[i] = v0;
     const code_t code = code_of(p0);
     if (code == kOut) return;
     if (keep_boundary && !is_fluid(code)) {
       if (!keep_nodes) return;
       if (has_ghost_node(keep_nodes[i])) return;
     }
-    const Real4 v0 = vel_rho0[i];
     const Real4 a = ace_drho[i];
     const real hdt = real(0.5) * c.dt;
     if (is_fluid(code)) {

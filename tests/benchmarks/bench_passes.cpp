@@ -210,15 +210,14 @@ void BM_BoundaryPrepare(benchmark::State& state) {
 }
 BENCHMARK(BM_BoundaryPrepare)->ArgsProduct({{12}, {0, 1, 2, 3}})->Unit(benchmark::kMillisecond);
 
-// Integration: the Symplectic predictor and corrector over every particle.
+// Integration: the Symplectic predictor (which keeps the state at n) and corrector over every
+// particle.
 void BM_SymplecticUpdate(benchmark::State& state) {
   const Scene scene = read_scene(std::string(BREACH_SOURCE_DIR) + "/cases/gate3d_water.toml",
                                  {"run.dp=" + std::to_string(state.range(0) / 1000.0)});
   const ParticleSet ps = build_particles(scene);
   Engine<CpuExec> engine(make_setup(scene, ps), ps);
   const StepCoefficients c = engine.coefficients(1e-5);
-  engine.pos0_.copy_from(engine.pos_);
-  engine.vel_rho0_.copy_from(engine.vel_rho_);
   for (auto _ : state) {
     CpuExec::for_each(ps.size(), SymplecticPredictor{c, engine.pos0_.data(), engine.vel_rho0_.data(),
                                                      engine.ace_drho_.data(), engine.pos_.data(),
