@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Session 25, device call 1. Run from the repository root on the device machine, carrying
-# .device-carry-packed (bash .ci/device-pack build-cuda ieee=/tmp/build-ieee; breach_ieee is
-# the same commit configured with -DBREACH_CUDA_FAST_ARITHMETIC=OFF).
+# .device-carry-packed (bash .ci/device-pack /work/wt/build-cuda ieee=/tmp/build-ieee, breach at 6a5d7ea; breach_ieee is
+# c02d507 configured with -DBREACH_CUDA_FAST_ARITHMETIC=OFF; neither commit since changes the water gate).
 #  1. the walls' second list (run.node_lists auto against off) on the Carbopol gate, two
 #     rounds in turns, 300 steps after 30;
 #  2. Nsight Compute's kernel times of that row with the default (auto);
