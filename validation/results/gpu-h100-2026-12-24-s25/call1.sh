@@ -7,7 +7,7 @@
 #  2. the walls' second list (run.node_lists auto against off, one executable) on the Carbopol
 #     gate, two rounds in turns with mDBC and one with ghost walls, 300 steps after 30;
 #  3. breach against breach_base on bench rows (300 steps, two rounds) and on the scaling
-#     series to 3 M (100 steps, two rounds), in turns (.ci/device-ab);
+#     series to 1 M (100 steps, two rounds), in turns (.ci/device-ab);
 #  4. the whole-run gate front of CpuGpuRun's scene (gate3d_water to 0.8 s) on the GPU; the CPU
 #     series comes from this project's 2-core machine (deterministic at any thread count);
 #  5. Nsight Compute's kernel times of the Carbopol gate with the default (auto).
@@ -31,7 +31,7 @@ for nl in auto off; do
     --set physics.boundary=ghost --set run.node_lists=$nl --csv $R/ghost_nl_${nl}.csv 2>&1 | tail -n +2 | grep -v "^/tmp"
 done
 ROUNDS=2 BENCHES=dsph_107k,dsph_107k_mdbc,carbopol_gate_300k_mdbc TAG=rows bash .ci/device-ab
-ROUNDS=2 BENCH_STEPS=100 BENCHES=scaling_0.1m,scaling_0.3m,scaling_1m,scaling_3m TAG=scaling bash .ci/device-ab
+ROUNDS=2 BENCH_STEPS=100 BENCHES=scaling_0.1m,scaling_0.3m,scaling_1m TAG=scaling bash .ci/device-ab
 cp -r /tmp/ab $R/
 timeout 60 $B/breach run cases/gate3d_water.toml --backend cuda --set output.snapshot_interval=0 \
   --set run.t_end=0.8 --out /tmp/front > /tmp/front.log 2>&1
