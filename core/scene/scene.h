@@ -206,9 +206,10 @@ struct RunSpec {
   // (the same arithmetic; for A/B timing, engine.h pick_extras)
   std::string force_route = "auto";
   // Walls that list around themselves (a non-Newtonian fluid behind mDBC or ghost walls):
-  // "auto" gives them a second list, around their ghost node, for the module's pass; "off"
-  // lets that pass walk the cell grid from the node (less memory; engine.h sort_particles)
-  std::string node_lists = "auto";
+  // "on" gives them a second list, around their ghost node, for the module's pass; "off" lets
+  // that pass walk the cell grid from the node (engine.h sort_particles). "off" until "on" is
+  // timed on a GPU: it costs 4 x the list capacity bytes per particle.
+  std::string node_lists = "off";
   // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
   double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)
   double max_out_fraction = 0.01;         // fraction of fluid particles allowed to leave

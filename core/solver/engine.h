@@ -526,7 +526,7 @@ class Engine final : public EngineBase {
                                                     list_at_nodes_ ? ghost_.data() : nullptr});
       list_boundary_pairs_ = boundary_pairs;
       // Walls that list around themselves (the strain-rate pass walks from them): with
-      // run.node_lists = "auto" a second list, of the fluid around each ghost node, serves the
+      // run.node_lists = "on" a second list, of the fluid around each ghost node, serves the
       // module's pass as the node lists above do (the same candidates in the same order as the
       // cell grid's walk from the node); with "off", which ghost nodes see fluid (NodeSeesFluid),
       // and the pass walks the cell grid from the others. At 300 k (the Carbopol gate) the

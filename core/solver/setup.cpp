@@ -206,7 +206,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.cuda_lanes = scene.run.cuda_lanes;
   s.cuda_boundary_lanes = scene.run.cuda_boundary_lanes;
   s.generic_force_route = scene.run.force_route == "generic";
-  s.separate_node_lists = scene.run.node_lists == "auto";
+  s.separate_node_lists = scene.run.node_lists == "on";
   s.cuda_contact_lanes = scene.run.cuda_contact_lanes;
   s.compensated_positions = scene.run.position_update == "compensated";
   s.neighbour_list = scene.run.neighbour_list == "on"    ? NeighbourListMode::on
@@ -314,7 +314,7 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
   if (list) b += 4 * std::size_t(neighbour_list_capacity(s)) + 4;  // candidates, counts
   if (list && s.list_steps > 1) b += 16;  // the positions at the list's build (its drift check)
   {  // walls that list around themselves: a second list around their ghost nodes
-     // (run.node_lists = "auto"), or which ghost nodes see fluid (passes::NodeSeesFluid)
+     // (run.node_lists = "on"), or which ghost nodes see fluid (passes::NodeSeesFluid)
     const auto module = make_boundary_module(s.boundary, s.boundary_options);
     if (list && !s.ghost_offset.empty() && uses_ghost_offsets(module->prepare_kind()) && s.non_newtonian &&
         !module->pair_rule().wall_velocity_mirror)

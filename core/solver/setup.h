@@ -95,7 +95,7 @@ struct SolverSetup {
   int cuda_boundary_lanes = 0;  // run.cuda_boundary_lanes: the module pass's lanes; 0 = auto (boundary_lanes)
   int cuda_contact_lanes = 0;   // run.cuda_contact_lanes: the wall-contact clamp's lanes; 0 = auto (cuda_lanes' rule)
   bool generic_force_route = false;  // run.force_route = "generic"
-  bool separate_node_lists = true;   // run.node_lists = "auto" (engine.h, walls_list_themselves)
+  bool separate_node_lists = false;  // run.node_lists = "on" (engine.h, walls_list_themselves)
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
   // add_compensated); false: plain float32 additions.

@@ -33,8 +33,8 @@ TEST(MemoryReport, CheckEstimateEqualsEngineAllocation) {
       {"gate3d_carbopol.toml", {"physics.boundary=ghost"}},
       // walls that list around themselves: a second list around their nodes, or a flag per node
       {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=mdbc"}},
-      {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=mdbc", "run.node_lists=off"}},
-      {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=ghost"}},
+      {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=mdbc", "run.node_lists=on"}},
+      {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=ghost", "run.node_lists=on"}},
   };
   for (const auto& [file, sets] : cases) {
     std::vector<std::string> s = sets;

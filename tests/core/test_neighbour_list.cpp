@@ -206,16 +206,16 @@ TEST(NeighbourListReuse, GhostGateAgreesWithTheCellQuery) {
 // pass walks from them), the module's pass walks the cell grid from the nodes and returns
 // early where passes::NodeSeesFluid found no fluid; a dry wall's rate is 0 (StrainRatePass).
 TEST(NeighbourListReuse, CarbopolMdbcGateAgreesWithTheCellQuery) {
-  expect_reuse_agrees("gate2d_carbopol.toml", {"run.dp=0.01", "physics.boundary=mdbc", "run.node_lists=off"}, 200,
-                      1e-3);
-}
-// The same with the walls' second list, around their ghost nodes (run.node_lists = "auto",
-// the default): list_missing_pairs checks that list too.
-TEST(NeighbourListReuse, CarbopolMdbcGateWithNodeListsAgreesWithTheCellQuery) {
   expect_reuse_agrees("gate2d_carbopol.toml", {"run.dp=0.01", "physics.boundary=mdbc"}, 200, 1e-3);
 }
+// The same with the walls' second list, around their ghost nodes (run.node_lists = "on"):
+// list_missing_pairs checks that list too.
+TEST(NeighbourListReuse, CarbopolMdbcGateWithNodeListsAgreesWithTheCellQuery) {
+  expect_reuse_agrees("gate2d_carbopol.toml", {"run.dp=0.01", "physics.boundary=mdbc", "run.node_lists=on"}, 200,
+                      1e-3);
+}
 
-// The walls' second list (run.node_lists = "auto") holds the candidates that the module's
+// The walls' second list (run.node_lists = "on") holds the candidates that the module's
 // pass meets walking the cell grid from the node ("off"), in the same order: whole runs with
 // the list on agree bit for bit, behind mDBC walls (fixed and the rising gate, whose nodes
 // move between builds) and ghost walls, and the second list costs its capacity in memory.
@@ -223,10 +223,10 @@ TEST(NodeLists, SecondListIsBitwiseTheCellWalkFromTheNode) {
   for (const char* boundary : {"mdbc", "ghost"}) {
     std::vector<std::string> sets = {"run.dp=0.01", "output.snapshot_interval=0", "run.neighbour_list=on",
                                      std::string("physics.boundary=") + boundary};
-    std::vector<std::string> off = sets;
-    off.push_back("run.node_lists=off");
-    const Scene sa = read_scene(testing::case_path("gate2d_carbopol.toml"), sets);
-    const Scene sb = read_scene(testing::case_path("gate2d_carbopol.toml"), off);
+    std::vector<std::string> on = sets;
+    on.push_back("run.node_lists=on");
+    const Scene sa = read_scene(testing::case_path("gate2d_carbopol.toml"), on);
+    const Scene sb = read_scene(testing::case_path("gate2d_carbopol.toml"), sets);  // off: the default
     const ParticleSet ps = build_particles(sa);
     const SolverSetup a_setup = make_setup(sa, ps), b_setup = make_setup(sb, ps);
     ASSERT_TRUE(a_setup.separate_node_lists);
