@@ -5,7 +5,7 @@
 # 6a5d7ea (the walls' second list and the predictor keeping the state at n), breach_base is
 # 3d03735 (the second list alone).
 #  1. the gpu tests on breach, the whole-run one aside;
-#  2. the walls' second list (run.node_lists auto against off, one executable) on the Carbopol
+#  2. the walls' second list (run.node_lists on against off, one executable) on the Carbopol
 #     gate with mDBC walls, in turns, 300 steps after 30;
 #  3. breach against breach_base on the 107 k rows (300 steps) and the scaling series' 0.1 M
 #     point (100 steps), in turns (.ci/device-ab).
@@ -18,7 +18,7 @@ mkdir -p $R
 nvidia-smi --query-gpu=name,driver_version,clocks.max.sm --format=csv | tee $R/gpu.txt
 GPU_TIMEOUT=80 STAGES=T bash .ci/device-check
 cp /tmp/check/gpu_tests.log $R/
-for nl in auto off auto; do
+for nl in on off on; do
   echo "== mdbc node_lists $nl"
   $B/breach bench --backend cuda --steps 300 --warmup 30 --only carbopol_gate_300k_mdbc \
     --set run.node_lists=$nl --csv $R/nl_${nl}_$SECONDS.csv 2>&1 | tail -n +2 | grep -v "^/tmp"
