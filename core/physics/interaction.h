@@ -33,6 +33,7 @@
 #include "core/neighbours/cell_grid.h"
 #include "core/neighbours/neighbour_list.h"
 #include "core/physics/eos_tait.h"
+#include "core/physics/hydrostatic_density.h"
 #include "core/physics/shifting.h"
 #include "core/scene/scene.h"
 #include "rheology/any_law.h"
@@ -49,7 +50,7 @@ struct InteractionParams {
   real cbar;                    // speed of sound used in artificial viscosity and DDT
   real nu;                      // kinematic viscosity of the laminar term, m^2/s
   real ddt_coef;                // delta * 2h * cbar
-  real ddt_gz;                  // rho0 |g| / B (Fourtakas hydrostatic correction)
+  HydrostaticDensity ddt_h;     // Fourtakas' hydrostatic density difference (hydrostatic_density.h)
   real tensile_coef_pos, tensile_coef_neg;  // 0.01 and 0.2 (Monaghan 2000)
   BoundaryPairRule rule;
   // Non-Newtonian only: the law, and the two run-time switches (uniform across particles).
@@ -413,8 +414,7 @@ struct ForcePass {
         if (!fluid_j && (p.rule.ddt_off_near_boundary || Ddt == DensityDiffusionKind::fourtakas_full)) {
           boundary_nb = true;
         } else {
-          const real rho_h =
-              p.eos.rho0 * (powf(real(1) + p.ddt_gz * (xi.z - pj4.z), real(1) / p.eos.gamma) - real(1));
+          const real rho_h = p.ddt_h(xi.z - pj4.z);
           ddt -= (m_j / rho_j) * ((rho_j - rho_i) - rho_h) * (fr * r2) * inv_r2e;
         }
       }

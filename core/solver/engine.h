@@ -726,7 +726,7 @@ class Engine final : public EngineBase {
     p.ddt_coef = real(s_.ddt_delta * 2 * s_.h * s_.c0);
     const double g = std::sqrt(s_.gravity[0] * s_.gravity[0] + s_.gravity[1] * s_.gravity[1] +
                                s_.gravity[2] * s_.gravity[2]);
-    p.ddt_gz = real(s_.rho0 * g / s_.b_eos);
+    p.ddt_h = HydrostaticDensity::make(s_.rho0, s_.rho0 * g / s_.b_eos, s_.gamma);
     p.tensile_coef_pos = real(0.01);
     p.tensile_coef_neg = real(0.2);
     p.rule = boundary_->pair_rule();
