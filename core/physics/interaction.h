@@ -206,8 +206,9 @@ BREACH_HD real pair_shear_rate(Vec3 vij, Vec3 r, real r2) {
 // What the force pass reads of a neighbour besides its position, loaded with it
 // (for_each_neighbour_loading, core/neighbours/neighbour_list.h).
 struct ForcePayload {
-  Real4 v;  // velocity, density
-  real p;   // pressure (PressurePass)
+  Real4 v;       // velocity, density
+  real p;        // pressure (PressurePass)
+  real nu = 0;   // NonNewtonianRoute::sph_morris only: the kinematic viscosity (StrainRatePass)
 };
 
 // The non-Newtonian force pass's route, fixed at compile time or read from the parameters:
@@ -357,7 +358,7 @@ struct ForcePass {
           const bool own = fluid_j || !p.rule.wall_velocity_mirror;
           if (constitutive()) acc += m_j * sym_dot(own ? sym_add(tau_i, sps[j]) : sym_add(tau_i, tau_i), gw);
           else {
-            const real mu_j = own ? nu_i[j] * rho_j : mu_i;
+            const real mu_j = own ? (kSphMorris ? q.nu : nu_i[j]) * rho_j : mu_i;
             // Pair viscosity 2 mu_i mu_j / (mu_i + mu_j) (harmonic mean, Cleary 1998): across a
             // plug edge, where mu jumps by orders of magnitude, the arithmetic mean would let
             // the plug's viscosity drag the sheared layer within a kernel support of it.
@@ -421,7 +422,12 @@ struct ForcePass {
     };
     // Fluid neighbours for everyone; boundary neighbours only for fluid particles (a
     // boundary particle never interacts with another boundary particle).
-    auto load = [&](int j) { return ForcePayload{vel_rho[j], press[j]}; };
+    // The default non-Newtonian route loads the neighbour's viscosity with the rest (ahead of
+    // the pair body, as for_each_neighbour_loading prefetches), not inside the Morris term.
+    auto load = [&](int j) {
+      if constexpr (Visc == ViscosityKind::non_newtonian && kSphMorris) return ForcePayload{vel_rho[j], press[j], nu_i[j]};
+      else return ForcePayload{vel_rho[j], press[j]};
+    };
     for_each_neighbour_loading<(Visc == ViscosityKind::artificial ? BREACH_FORCE_WALK_PAIRS : 2)>(p.grid, p.nl, i, NeighbourPart::fluid, pos, xi, load, pair, ln);
     if (fluid_i) for_each_neighbour_loading(p.grid, p.nl, i, NeighbourPart::boundary, pos, xi, load, pair, ln);
     if (ln.count > 1) {  // the lanes' partial sums (same arithmetic, another summation order)
