@@ -18,9 +18,10 @@
 #     series CpuGpuRun compares with the CPU's;
 #  4. the walls' second list (run.node_lists = on) on the two gates, breach and breach_head,
 #     two rounds;
-#  5. the Carbopol gate's force pass under Nsight Compute, breach and breach_head (time,
+#  5. the scaling series (0.1 M to 10 M), breach, 100 steps;
+#  6. the Carbopol gate's force pass under Nsight Compute, breach and breach_head (time,
 #     instructions), and breach's SASS stall samples;
-#  6. Nsight Compute's kernel table of the Carbopol gate with the second list on.
+#  7. Nsight Compute's kernel table of the Carbopol gate with the second list on.
 set -uo pipefail
 rm -rf .device-carry && tar xzf .device-carry-packed/carry.tgz
 export LD_LIBRARY_PATH=$PWD/.device-carry/lib BREACH_SOURCE_DIR=$PWD
@@ -48,6 +49,8 @@ snap; echo "== t=$SECONDS ab node lists"
 mv $B/breach_ieee /tmp/
 ROUNDS=2 BENCHES=carbopol_gate_300k_mdbc,water_gate_300k_mdbc SETS="run.node_lists=on" TAG=nl bash .ci/device-ab
 cp -r /tmp/ab $R/
+snap; echo "== t=$SECONDS scaling"
+timeout 150 $B/breach bench --backend cuda --steps 100 --warmup 30 --only scaling --csv $R/scaling.csv 2>&1 | tail -n +2 | grep -v "^/tmp"
 snap; echo "== t=$SECONDS force pass"
 KERNEL=ForcePass BENCH=carbopol_gate_300k_mdbc BINS="breach breach_head" SOURCE=1 COUNT=10 bash .ci/device-kernel-sweep
 echo "== t=$SECONDS ncu"
