@@ -481,48 +481,52 @@ struct PressurePass {
   BREACH_HD void operator()(int i) const { press[i] = eos.pressure(vel_rho[i].w); }
 };
 
-// The SPH velocity gradient (grad v)_ab = sum_j V_j (v_j - v_i)_a d_b W_ij at sorted fluid
-// particle i (position xi, velocity vi), over fluid and boundary neighbours; a boundary neighbour's
-// velocity difference is multiplied by wall_mirror_factor when `mirror` (its velocity taken as
-// 2 v_wall - v_i, or with `wall_offset` Morris et al.'s distance-weighted mirror); with
-// `wall_velocity` (the module's viscous velocity field, or null) a boundary neighbour's
-// velocity is read from there. Row-major: g[3 a + b] = d v_a / d x_b. With `moment` non-null
-// it also returns -sum_j V_j f_ij r_ij^2 (dim times the gradient's kernel moment). With
-// `ln` this thread walks its share (Lanes, core/exec/hd.h) and every lane gets the whole sums.
+// The symmetric part S = (G + G^T) / 2 of the SPH velocity gradient G_ab = sum_j V_j (v_j -
+// v_i)_a d_b W_ij at sorted fluid particle i (position xi, velocity vi), over fluid and boundary
+// neighbours; a boundary neighbour's velocity difference is multiplied by wall_mirror_factor
+// when `mirror` (its velocity taken as 2 v_wall - v_i, or with `wall_offset` Morris et al.'s
+// distance-weighted mirror); with `wall_velocity` (the module's viscous velocity field, or
+// null) a boundary neighbour's velocity is read from there. Both passes that use the gradient
+// (the strain rate, SPS) need only S, so the walk sums its six components: per pair
+// s = V_j f_ij, d = s v_ji, S_aa += d_a r_a, 2 S_ab += d_a r_b + d_b r_a (f = dW/dr / r, so
+// grad W = f r). That is the sum of G and G^T, term by term: 14 multiply-adds against 23 for
+// the nine components, and three sums fewer to keep. With `moment` non-null it also returns
+// -sum_j V_j f_ij r_ij^2 (dim times the gradient's kernel moment). With `ln` this thread walks
+// its share (Lanes, core/exec/hd.h) and every lane gets the whole sums.
 template <class Kernel>
-BREACH_HD void velocity_gradient(const GridView& grid, const NeighbourListView& nl, int i, const Kernel& kernel,
-                                 real mass_fluid, real mass_bound, const Real4* pos, const Real4* vel_rho, Vec3 xi,
-                                 Vec3 vi, bool mirror, const Real4* wall_velocity, real g[9],
-                                 const Real4* wall_offset = nullptr, real wall_d_min = 0, real* moment = nullptr,
-                                 Lanes ln = {}) {
-  real gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
+BREACH_HD SymTensor strain_rate_tensor(const GridView& grid, const NeighbourListView& nl, int i, const Kernel& kernel,
+                                       real mass_fluid, real mass_bound, const Real4* pos, const Real4* vel_rho,
+                                       Vec3 xi, Vec3 vi, bool mirror, const Real4* wall_velocity,
+                                       const Real4* wall_offset = nullptr, real wall_d_min = 0,
+                                       real* moment = nullptr, Lanes ln = {}) {
+  real sxx = 0, syy = 0, szz = 0, sxy2 = 0, sxz2 = 0, syz2 = 0;  // sxy2 = 2 S_xy
   real m_sum = 0;
   auto term = [&](int j, Vec3 r, real r2, const Real4& pj4, const Real4& vj4) {
     const bool fluid_j = is_fluid(code_of(pj4));
     const real m_j = fluid_j ? mass_fluid : mass_bound;
     const real fr = kernel.f(sqrtf(r2));
-    const Vec3 gw = fr * r;
     Vec3 vji = xyz((!fluid_j && wall_velocity) ? wall_velocity[j] : vj4) - vi;
     if (!fluid_j && mirror) vji = wall_mirror_factor(wall_offset, j, xi, xyz(pj4), wall_d_min) * vji;
-    const real vol = m_j / vj4.w;
-    m_sum -= vol * fr * r2;
-    gxx += vol * vji.x * gw.x; gxy += vol * vji.x * gw.y; gxz += vol * vji.x * gw.z;
-    gyx += vol * vji.y * gw.x; gyy += vol * vji.y * gw.y; gyz += vol * vji.y * gw.z;
-    gzx += vol * vji.z * gw.x; gzy += vol * vji.z * gw.y; gzz += vol * vji.z * gw.z;
+    const real sf = (m_j / vj4.w) * fr;
+    m_sum -= sf * r2;
+    const Vec3 d = sf * vji;
+    sxx += d.x * r.x;
+    syy += d.y * r.y;
+    szz += d.z * r.z;
+    sxy2 += d.x * r.y + d.y * r.x;
+    sxz2 += d.x * r.z + d.z * r.x;
+    syz2 += d.y * r.z + d.z * r.y;
   };
   auto load = [&](int j) { return vel_rho[j]; };
   for_each_neighbour_loading<BREACH_RATE_WALK_PAIRS>(grid, nl, i, NeighbourPart::fluid, pos, xi, load, term, ln);
   for_each_neighbour_loading(grid, nl, i, NeighbourPart::boundary, pos, xi, load, term, ln);
   if (ln.count > 1) {
-    gxx = lane_sum(gxx, ln); gxy = lane_sum(gxy, ln); gxz = lane_sum(gxz, ln);
-    gyx = lane_sum(gyx, ln); gyy = lane_sum(gyy, ln); gyz = lane_sum(gyz, ln);
-    gzx = lane_sum(gzx, ln); gzy = lane_sum(gzy, ln); gzz = lane_sum(gzz, ln);
+    sxx = lane_sum(sxx, ln); syy = lane_sum(syy, ln); szz = lane_sum(szz, ln);
+    sxy2 = lane_sum(sxy2, ln); sxz2 = lane_sum(sxz2, ln); syz2 = lane_sum(syz2, ln);
     if (moment) m_sum = lane_sum(m_sum, ln);
   }
   if (moment) *moment = m_sum;
-  g[0] = gxx; g[1] = gxy; g[2] = gxz;
-  g[3] = gyx; g[4] = gyy; g[5] = gyz;
-  g[6] = gzx; g[7] = gzy; g[8] = gzz;
+  return SymTensor{sxx, real(0.5) * sxy2, real(0.5) * sxz2, syy, real(0.5) * syz2, szz};
 }
 
 // Non-Newtonian, SPH route (PHYSICS.md 3.3): the velocity gradient
@@ -579,19 +583,17 @@ struct StrainRatePass {
     // A wall particle's own rate is taken at its viscous (no-slip) velocity when its module
     // keeps one (Marrone ghosts).
     const Vec3 vi = (!is_fluid(ci) && wall_velocity) ? xyz(wall_velocity[i]) : xyz(vi4);
-    real gv[9], moment = 0;
-    velocity_gradient(grid, nl, i, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi, mirror != 0, wall_velocity, gv,
-                      wall_offset, wall_d_min, moments ? &moment : nullptr, ln);
+    real moment = 0;
+    SymTensor st = strain_rate_tensor(grid, nl, i, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi,
+                                      mirror != 0, wall_velocity, wall_offset, wall_d_min, moments ? &moment : nullptr, ln);
     if (ln.lane != 0) return;
     if (moments) {
       const real c = kernel_moment_factor(moment * inv_dim);
-      for (real& x : gv) x *= c;
+      st = SymTensor{c * st.xx, c * st.xy, c * st.xz, c * st.yy, c * st.yz, c * st.zz};
     }
-    const real gxx = gv[0], gxy = gv[1], gxz = gv[2], gyx = gv[3], gyy = gv[4], gyz = gv[5], gzx = gv[6],
-               gzy = gv[7], gzz = gv[8];
-    const real tr3 = (gxx + gyy + gzz) / real(3);
-    const real dxx = gxx - tr3, dyy = gyy - tr3, dzz = gzz - tr3;
-    const real dxy = real(0.5) * (gxy + gyx), dxz = real(0.5) * (gxz + gzx), dyz = real(0.5) * (gyz + gzy);
+    const real tr3 = (st.xx + st.yy + st.zz) / real(3);
+    const real dxx = st.xx - tr3, dyy = st.yy - tr3, dzz = st.zz - tr3;
+    const real dxy = st.xy, dxz = st.xz, dyz = st.yz;
     const real dd = dxx * dxx + dyy * dyy + dzz * dzz + real(2) * (dxy * dxy + dxz * dxz + dyz * dyz);
     const real g = sqrtf(real(2) * dd);
     const real mu = law.apparent_viscosity(g);
@@ -630,14 +632,10 @@ struct SpsPass {
     const Real4 vi4 = vel_rho[i];
     const Vec3 vi = xyz(vi4);
     // grad v, as sum_j V_j (v_j - v_i) (x) grad W_ij (boundary neighbours at their own velocity)
-    real gv[9];
-    velocity_gradient(grid, nl, i, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi, false, wall_velocity, gv,
-                      nullptr, 0, nullptr, ln);
+    const SymTensor st = strain_rate_tensor(grid, nl, i, kernel, mass_fluid, mass_bound, pos, vel_rho, xyz(pi4), vi,
+                                            false, wall_velocity, nullptr, 0, nullptr, ln);
     if (ln.lane != 0) return;
-    const real gxx = gv[0], gxy = gv[1], gxz = gv[2], gyx = gv[3], gyy = gv[4], gyz = gv[5], gzx = gv[6],
-               gzy = gv[7], gzz = gv[8];
-    const real sxx = gxx, syy = gyy, szz = gzz;
-    const real sxy = real(0.5) * (gxy + gyx), sxz = real(0.5) * (gxz + gzx), syz = real(0.5) * (gyz + gzy);
+    const real sxx = st.xx, syy = st.yy, szz = st.zz, sxy = st.xy, sxz = st.xz, syz = st.yz;
     const real s2 = real(2) * (sxx * sxx + syy * syy + szz * szz) + real(4) * (sxy * sxy + sxz * sxz + syz * syz);
     const real s_mod = sqrtf(s2);  // |S| = sqrt(2 S:S)
     const real nu_t = smag * s_mod;

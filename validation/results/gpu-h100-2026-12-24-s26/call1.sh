@@ -3,11 +3,12 @@
 # Run from the repository root on the device machine, carrying .device-carry-packed made by
 #   bash .ci/device-pack build-cuda head=/tmp/head26 ieee=/tmp/ieee26/build
 # with
-#   breach       this session's build (2ce0832): Fourtakas' hydrostatic term by its series
-#                (core/physics/hydrostatic_density.h), and the non-Newtonian force pass loading
-#                the neighbour's viscosity with its other fields; CMAKE_CUDA_ARCHITECTURES=90-real
+#   breach       this session's build: Fourtakas' hydrostatic term by its series
+#                (core/physics/hydrostatic_density.h), the non-Newtonian force pass loading
+#                the neighbour's viscosity with its other fields, and the strain-rate walk
+#                summing the gradient's symmetric part; CMAKE_CUDA_ARCHITECTURES=90-real
 #   breach_head  ed261c9, the build session 25 left (powf; arch 90)
-#   breach_ieee  breach's code with -DBREACH_CUDA_FAST_ARITHMETIC=OFF (IEEE division and sqrt,
+#   breach_ieee  2ce0832 (the series and the viscosity load) with -DBREACH_CUDA_FAST_ARITHMETIC=OFF (IEEE division and sqrt,
 #                no flushed denormals), 90-real
 # Stages, most wanted first; /tmp/call1 is packed into $OUT/call1.tgz as each ends (beside the
 # helper scripts' own ab.tgz, check.tgz, kernel_sweep.tgz; at most 8 files come back):
@@ -18,10 +19,9 @@
 #     series CpuGpuRun compares with the CPU's;
 #  4. the walls' second list (run.node_lists = on) on the two gates, breach and breach_head,
 #     two rounds;
-#  5. the scaling series (0.1 M to 10 M), breach, 100 steps;
-#  6. the Carbopol gate's force pass under Nsight Compute, breach and breach_head (time,
-#     instructions), and breach's SASS stall samples;
-#  7. Nsight Compute's kernel table of the Carbopol gate with the second list on.
+#  5. Nsight Compute's kernel table of the Carbopol gate (200 kernels after the warm-up):
+#     breach, breach_head, and breach with the second list on;
+#  6. the scaling series (0.1 M to 10 M), breach, 100 steps.
 set -uo pipefail
 rm -rf .device-carry && tar xzf .device-carry-packed/carry.tgz
 export LD_LIBRARY_PATH=$PWD/.device-carry/lib BREACH_SOURCE_DIR=$PWD
@@ -49,11 +49,17 @@ snap; echo "== t=$SECONDS ab node lists"
 mv $B/breach_ieee /tmp/
 ROUNDS=2 BENCHES=carbopol_gate_300k_mdbc,water_gate_300k_mdbc SETS="run.node_lists=on" TAG=nl bash .ci/device-ab
 cp -r /tmp/ab $R/
-snap; echo "== t=$SECONDS scaling"
+snap; echo "== t=$SECONDS kernel tables"
+NCU=$(command -v ncu || ls /opt/nvidia/nsight-compute/*/ncu /usr/local/cuda/bin/ncu 2>/dev/null | head -n 1)
+for run in breach:off breach_head:off breach:on; do
+  exe=${run%%:*} nl=${run##*:}
+  timeout 100 $NCU --clock-control none --metrics gpu__time_duration.sum --csv --launch-skip 600 --launch-count 200 \
+    $B/$exe bench --backend cuda --only carbopol_gate_300k_mdbc --steps 80 --warmup 40 --set run.node_lists=$nl \
+    > $R/ncu_${exe}_nl_$nl.csv 2> $R/ncu_${exe}_nl_$nl.err
+  echo "ncu $exe node_lists=$nl rc=$?"
+  python3 validation/scripts/ncu_kernel_table.py $R/ncu_${exe}_nl_$nl.csv | head -n 16
+  snap
+done
+echo "== t=$SECONDS scaling"
 timeout 150 $B/breach bench --backend cuda --steps 100 --warmup 30 --only scaling --csv $R/scaling.csv 2>&1 | tail -n +2 | grep -v "^/tmp"
-snap; echo "== t=$SECONDS force pass"
-KERNEL=ForcePass BENCH=carbopol_gate_300k_mdbc BINS="breach breach_head" SOURCE=1 COUNT=10 bash .ci/device-kernel-sweep
-echo "== t=$SECONDS ncu"
-KERNEL_ROWS=carbopol_gate_300k_mdbc SETS="run.node_lists=on" STAGES=K bash .ci/device-check
-cp /tmp/check/ncu_* $R/ 2>/dev/null
 snap; echo "== t=$SECONDS done"
