@@ -3,12 +3,12 @@
 # Run from the repository root on the device machine, carrying .device-carry-packed made by
 #   bash .ci/device-pack build-cuda head=/tmp/head26 ieee=/tmp/ieee26/build
 # with
-#   breach       this session's build: Fourtakas' hydrostatic term by its series
+#   breach       this session's build (e97be47): Fourtakas' hydrostatic term by its series
 #                (core/physics/hydrostatic_density.h), the non-Newtonian force pass loading
 #                the neighbour's viscosity with its other fields, and the strain-rate walk
 #                summing the gradient's symmetric part; CMAKE_CUDA_ARCHITECTURES=90-real
 #   breach_head  ed261c9, the build session 25 left (powf; arch 90)
-#   breach_ieee  2ce0832 (the series and the viscosity load) with -DBREACH_CUDA_FAST_ARITHMETIC=OFF (IEEE division and sqrt,
+#   breach_ieee  breach's code (e97be47) with -DBREACH_CUDA_FAST_ARITHMETIC=OFF (IEEE division and sqrt,
 #                no flushed denormals), 90-real
 # Stages, most wanted first; /tmp/call1 is packed into $OUT/call1.tgz as each ends (beside the
 # helper scripts' own ab.tgz, check.tgz, kernel_sweep.tgz; at most 8 files come back):
