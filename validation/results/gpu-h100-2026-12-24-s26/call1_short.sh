@@ -34,5 +34,5 @@ for exe in breach breach_ieee; do
   snap
 done
 echo "== t=$SECONDS more rows"
-bench breach_head r2 --set run.node_lists=on; bench breach r2; bench breach_head r2b; bench breach_ieee r1
+bench breach_head nl_on --set run.node_lists=on; bench breach r2; bench breach_head r2; bench breach_ieee r1
 snap; echo "== t=$SECONDS done"
