@@ -187,10 +187,16 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   // Verlet's leapfrog with mDBC or ghost walls: the density diffusion, which these walls let
   // act next to them (DBC cancels it there), feeds the leapfrog's two-level mode; between
   // DualSPHysics' Euler steps (every 40) it grew to a blow-up in 5 stability cases
-  // (tests/stability). The Robert-Asselin filter damps it; DBC keeps DualSPHysics' scheme.
+  // (tests/stability). A non-Newtonian law feeds it behind any wall: its viscosity at rest
+  // (tens to thousands of Pa s) damps the velocity within a few steps, and a leapfrog turns
+  // such damping into growth of that mode. Behind DBC walls the bi-viscosity block with a tiny
+  // B (a 15 Pa s liquid) kicked particles to 1-5 m/s and one through the bed within 0.1 s
+  // (tests/stability, RheologyStability; validation/results/cpu-2026-12-24-s26/
+  // verlet_viscous_mode.md). The Robert-Asselin filter damps it; DBC with a Newtonian fluid
+  // keeps DualSPHysics' scheme.
   s.verlet_filter = s.integrator != IntegratorKind::verlet ? 0.0
                     : ph.verlet_filter                     ? *ph.verlet_filter
-                    : has_normals                          ? 0.1
+                    : (has_normals || s.non_newtonian)     ? 0.1
                                                            : 0.0;
   if (has_normals || s.wall_mirror_distance) {  // the ghost offsets, also the distance mirror's wall depths
     const WallNormals wn = compute_wall_normals(scene, particles);

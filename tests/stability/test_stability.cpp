@@ -215,6 +215,44 @@ std::string block_scene_with(const RheologyCase& c, const std::string& dir) {
   return file;
 }
 
+double peak_fluid_speed_of_the_tiny_b_block(const char* filter) {
+  const RheologyCase c{"tiny_b", "rheology = \"bi-viscosity\"\ntau_c = 57.12\nB = 1.0e-4\nK = 15.35\nn = 0.42", false};
+  const std::string dir = testing::temp_dir(std::string("tiny_b_verlet_dbc_") + (filter ? filter : "default"));
+  std::vector<std::string> sets = {"physics.integrator=verlet", "physics.boundary=dbc", "run.t_end=0.1",
+                                   "output.snapshot_interval=0", "output.probe_interval=0.005", "run.density_band=0.2"};
+  if (filter) sets.push_back(std::string("physics.verlet_filter=") + filter);
+  const Scene scene = read_scene(block_scene_with(c, dir + "_scene"), sets);
+  RunOptions opt;
+  opt.out_dir = dir;
+  opt.backend = "cpu";
+  opt.quiet = true;
+  double peak = 0;
+  const RunResult r = run_scene(scene, opt, testing::probes_and([&](EngineBase& e, const SolverSetup&) {
+    const HostSnapshot snap = e.snapshot();
+    for (std::size_t i = 0; i < snap.size(); ++i) {
+      if (snap.code[i] != kFluid) continue;
+      const auto& v = snap.velocity_density[i];
+      peak = std::max(peak, std::sqrt(double(v.x) * v.x + double(v.z) * v.z));
+    }
+  }));
+  EXPECT_TRUE(r.completed) << r.error;
+  return peak;
+}
+
+// A non-Newtonian law feeds the same mode behind DBC walls (session 26): the bi-viscosity
+// block with a tiny B (a 15 Pa s liquid, RheologyStability below) under DualSPHysics' Verlet
+// (verlet_filter = 0) kicks particles to 1-5 m/s while it slumps at about 0.2 m/s, and with
+// the series' rounding of Fourtakas' term one went through the bed. The default for a
+// non-Newtonian scene is the filter; then the peak is the slump's own speed (0.19 m/s).
+TEST(VerletFilter, KeepsAViscousGelBehindDbcWallsFromKicking) {
+  const double without = peak_fluid_speed_of_the_tiny_b_block("0");
+  const double with = peak_fluid_speed_of_the_tiny_b_block(nullptr);
+  std::printf("tiny-B bi-viscosity block, Verlet, DBC: peak fluid speed %.3f m/s without the filter, %.3f with\n",
+              without, with);
+  EXPECT_GT(without, 1.0) << "DualSPHysics' Verlet held this case: is the filter still needed here?";
+  EXPECT_LT(with, 0.5);
+}
+
 class RheologyStability
     : public ::testing::TestWithParam<std::tuple<RheologyCase, std::string, std::string>> {};
 
