@@ -181,6 +181,99 @@ struct BuildNeighbourList {
 #endif
     count[i] = (k > capacity || k > 0xFFFFu) ? kListOverflow : (n_fluid | (k << 16));
   }
+
+  // The same list built by ln.count threads per particle (run.cuda_list_lanes; Lanes, hd.h).
+  // One thread per particle leaves most of the device idle below about 0.4 M particles (107 k
+  // threads on an H100's 132 SMs: under 40 % occupancy) while each walks some 600 candidates
+  // in a chain of dependent loads. Here the group tests ln.count consecutive candidates of a
+  // cell range at once; a ballot says which are within R, and each of those takes the slot
+  // k + (the group's takers below it), so the list holds the same candidates in the same
+  // order as the one-thread walk (the same rows, then j ascending in each), and every pass
+  // that walks it sums the same pairs in the same order. Only CUDA device code calls it
+  // (CudaExec::for_each_lanes with more than one lane; the CPU's calls operator()(i)).
+  BREACH_HD void operator()(int i, Lanes ln) const {
+#if defined(__CUDA_ARCH__)
+    build_in_lanes(i, ln);
+#else
+    if (ln.lane == 0) (*this)(i);
+#endif
+  }
+
+#if defined(__CUDA_ARCH__)
+  __device__ void build_in_lanes(int i, const Lanes& ln) const {
+    const Real4 pi = pos[i];
+    const code_t c = code_of(pi);
+    const bool at_node = c != kOut && node && !is_fluid(c) && has_ghost_node(node[i]);
+    if (c == kOut || (nodes_only && !at_node)) {
+      if (ln.lane == 0) count[i] = 0;
+      return;
+    }
+    Vec3 x = xyz(pi);
+    if (at_node) x = x + xyz(node[i]);
+    const unsigned below = ln.mask & ((1u << (threadIdx.x & 31u)) - 1u);  // the group's lanes before this one
+    const bool periodic = g.periodic_x | g.periodic_y | g.periodic_z;
+    std::uint32_t k = 0;  // the same in every lane of the group
+    // The rows of for_each_neighbour_direct's walk without culling (culling, compiled into CUDA
+    // code only with BREACH_CUDA_CELL_CULL, skips cells whose particles lie beyond 1.05 R at the
+    // sort, which is now: they would fail the test below).
+    auto walk = [&](NeighbourPart part, real r2_min) {
+      const std::uint32_t* cell_start = g.cell_start + (part == NeighbourPart::boundary ? g.n_cells : 0u);
+      const int cx = cell_coord(x.x, g.origin.x, g.inv_cell.x, g.nx);
+      const int cy = cell_coord(x.y, g.origin.y, g.inv_cell.y, g.ny);
+      const int cz = cell_coord(x.z, g.origin.z, g.inv_cell.z, g.nz);
+      const int y_lo = g.ny > 1 ? -g.reach : 0, y_hi = g.ny > 1 ? g.reach : 0;
+      const int z_lo = g.nz > 1 ? -g.reach : 0, z_hi = g.nz > 1 ? g.reach : 0;
+      for (int dz = z_lo; dz <= z_hi; ++dz) {
+        int z = cz + dz;
+        if (z < 0 || z >= g.nz) {
+          if (!g.periodic_z) continue;
+          z = ((z % g.nz) + g.nz) % g.nz;
+        }
+        for (int dy = y_lo; dy <= y_hi; ++dy) {
+          int y = cy + dy;
+          if (y < 0 || y >= g.ny) {
+            if (!g.periodic_y) continue;
+            y = ((y % g.ny) + g.ny) % g.ny;
+          }
+          const int row = (z * g.ny + y) * g.nx;
+          const int n_ranges = g.periodic_x ? 2 * g.reach + 1 : 1;
+          for (int r = 0; r < n_ranges; ++r) {
+            int x0, x1;
+            if (!g.periodic_x) {
+              x0 = cx - g.reach > 0 ? cx - g.reach : 0;
+              x1 = cx + g.reach < g.nx - 1 ? cx + g.reach : g.nx - 1;
+            } else {
+              x0 = x1 = (((cx - g.reach + r) % g.nx) + g.nx) % g.nx;
+            }
+            const std::uint32_t begin = cell_start[row + x0];
+            const std::uint32_t end = cell_start[row + x1 + 1];
+            for (std::uint32_t t = begin; t < end; t += std::uint32_t(ln.count)) {
+              const std::uint32_t j = t + std::uint32_t(ln.lane);
+              bool take = false;
+              if (j < end) {
+                const Real4 pj = pos[j];
+                Vec3 d = make_vec3(x.x - pj.x, x.y - pj.y, x.z - pj.z);
+                if (periodic) d = wrap_separation(g, d);
+                const real r2 = norm2(d);
+                take = r2 <= g.support2 && r2 >= r2_min;
+              }
+              const unsigned votes = __ballot_sync(ln.mask, take) & ln.mask;
+              if (take) {
+                const std::uint32_t slot = k + std::uint32_t(__popc(votes & below));
+                if (slot < capacity) index[list_slot(std::uint32_t(i), slot, stride)] = j;
+              }
+              k += std::uint32_t(__popc(votes));
+            }
+          }
+        }
+      }
+    };
+    walk(NeighbourPart::fluid, at_node ? real(0) : real(1e-18));
+    const std::uint32_t n_fluid = k;
+    if (!at_node && (is_fluid(c) || boundary_pairs)) walk(NeighbourPart::boundary, real(1e-18));
+    if (ln.lane == 0) count[i] = (k > capacity || k > 0xFFFFu) ? kListOverflow : (n_fluid | (k << 16));
+  }
+#endif
 };
 
 // Wall particles whose own list is a list around themselves (boundary pairs: the strain-rate

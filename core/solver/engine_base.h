@@ -61,6 +61,7 @@ class EngineBase {
   virtual int force_lanes() const { return 1; }
   virtual int boundary_lanes() const { return 1; }  // the mDBC/ghost pass's (run.cuda_boundary_lanes)
   virtual int contact_lanes() const { return 1; }   // the wall-contact clamp's (run.cuda_contact_lanes)
+  virtual int list_lanes() const { return 1; }      // the neighbour-list build's (run.cuda_list_lanes)
   // Times the wall-contact clamp moved a fluid particle (boundaries/contact/wall_contact.h).
   virtual std::int64_t wall_contacts() { return 0; }
   // Checkpoints: the whole state, and a restore that continues bit for bit.

@@ -247,6 +247,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   j["force_pass_lanes"] = engine->force_lanes();
   j["boundary_pass_lanes"] = engine->boundary_lanes();
   j["contact_pass_lanes"] = engine->contact_lanes();
+  j["list_build_lanes"] = engine->list_lanes();
   if (engine->neighbour_list_on()) {
     // Particles beyond the list's capacity take the cell-grid query (correct but slower);
     // counted over the last step's list.
