@@ -517,8 +517,23 @@ BREACH_HD SymTensor strain_rate_tensor(const GridView& grid, const NeighbourList
     sxz2 += d.x * r.z + d.z * r.x;
     syz2 += d.y * r.z + d.z * r.y;
   };
+  // The fluid part holds fluid particles only: the same sums as `term` gives them, without
+  // its per-pair choice of mass and wall velocity (bit for bit the same values).
+  auto fluid_term = [&](int, Vec3 r, real r2, const Real4&, const Real4& vj4) {
+    const real fr = kernel.f(sqrtf(r2));
+    const Vec3 vji = xyz(vj4) - vi;
+    const real sf = (mass_fluid / vj4.w) * fr;
+    m_sum -= sf * r2;
+    const Vec3 d = sf * vji;
+    sxx += d.x * r.x;
+    syy += d.y * r.y;
+    szz += d.z * r.z;
+    sxy2 += d.x * r.y + d.y * r.x;
+    sxz2 += d.x * r.z + d.z * r.x;
+    syz2 += d.y * r.z + d.z * r.y;
+  };
   auto load = [&](int j) { return vel_rho[j]; };
-  for_each_neighbour_loading<BREACH_RATE_WALK_PAIRS>(grid, nl, i, NeighbourPart::fluid, pos, xi, load, term, ln);
+  for_each_neighbour_loading<BREACH_RATE_WALK_PAIRS>(grid, nl, i, NeighbourPart::fluid, pos, xi, load, fluid_term, ln);
   for_each_neighbour_loading(grid, nl, i, NeighbourPart::boundary, pos, xi, load, term, ln);
   if (ln.count > 1) {
     sxx = lane_sum(sxx, ln); syy = lane_sum(syy, ln); szz = lane_sum(szz, ln);

@@ -210,7 +210,7 @@ struct RunSpec {
   // "on" gives them a second list, around their ghost node, for the module's pass; "off" lets
   // that pass walk the cell grid from the node (engine.h sort_particles). "off" until "on" is
   // timed on a GPU: it costs 4 x the list capacity bytes per particle.
-  std::string node_lists = "off";
+  std::string node_lists = "on";
   // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
   double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)
   double max_out_fraction = 0.01;         // fraction of fluid particles allowed to leave

@@ -223,10 +223,11 @@ TEST(NodeLists, SecondListIsBitwiseTheCellWalkFromTheNode) {
   for (const char* boundary : {"mdbc", "ghost"}) {
     std::vector<std::string> sets = {"run.dp=0.01", "output.snapshot_interval=0", "run.neighbour_list=on",
                                      std::string("physics.boundary=") + boundary};
-    std::vector<std::string> on = sets;
+    std::vector<std::string> on = sets, off = sets;
     on.push_back("run.node_lists=on");
+    off.push_back("run.node_lists=off");
     const Scene sa = read_scene(testing::case_path("gate2d_carbopol.toml"), on);
-    const Scene sb = read_scene(testing::case_path("gate2d_carbopol.toml"), sets);  // off: the default
+    const Scene sb = read_scene(testing::case_path("gate2d_carbopol.toml"), off);
     const ParticleSet ps = build_particles(sa);
     const SolverSetup a_setup = make_setup(sa, ps), b_setup = make_setup(sb, ps);
     ASSERT_TRUE(a_setup.separate_node_lists);
