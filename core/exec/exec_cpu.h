@@ -56,6 +56,12 @@ struct CpuExec {
   static void copy(void* dst, const void* src, std::size_t bytes) { std::memcpy(dst, src, bytes); }
   static void to_host(void* dst, const void* src, std::size_t bytes) { std::memcpy(dst, src, bytes); }
   static void to_device(void* dst, const void* src, std::size_t bytes) { std::memcpy(dst, src, bytes); }
+  // The step's read of its limits, queued behind the work before it (CudaExec: into pinned
+  // memory, so that the host may queue more work before it waits). Here it is a copy.
+  struct HostRead {
+    void start(void* dst, const void* src, std::size_t bytes) { std::memcpy(dst, src, bytes); }
+    void wait() {}
+  };
   static void fill_bytes(void* dst, int value, std::size_t bytes) { std::memset(dst, value, bytes); }
   static void synchronize() {}
 

@@ -4,6 +4,7 @@
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_reduce.cuh>
 
+#include <cstring>
 #include <limits>
 #include <new>
 
@@ -36,6 +37,30 @@ void CudaExec::fill_bytes(void* dst, int value, std::size_t bytes) {
   cuda_check(cudaMemset(dst, value, bytes), "cudaMemset");
 }
 void CudaExec::synchronize() { cuda_check(cudaDeviceSynchronize(), "synchronize"); }
+
+void CudaExec::HostRead::start(void* to, const void* src, std::size_t n) {
+  if (n > capacity) {
+    if (pinned) cudaFreeHost(pinned);
+    pinned = nullptr;
+    cuda_check(cudaMallocHost(&pinned, n), "cudaMallocHost");
+    capacity = n;
+  }
+  if (!done) cuda_check(cudaEventCreateWithFlags(&done, cudaEventDisableTiming), "cudaEventCreate");
+  cuda_check(cudaMemcpyAsync(pinned, src, n, cudaMemcpyDeviceToHost, 0), "cudaMemcpyAsync D2H");
+  cuda_check(cudaEventRecord(done, 0), "cudaEventRecord");
+  dst = to;
+  bytes = n;
+}
+void CudaExec::HostRead::wait() {
+  if (!dst) return;
+  cuda_check(cudaEventSynchronize(done), "cudaEventSynchronize");
+  std::memcpy(dst, pinned, bytes);
+  dst = nullptr;
+}
+CudaExec::HostRead::~HostRead() {
+  if (done) cudaEventDestroy(done);
+  if (pinned) cudaFreeHost(pinned);
+}
 
 namespace {
 // Max that propagates NaN, so the watchdog sees a NaN anywhere in the array.

@@ -154,6 +154,22 @@ struct CudaExec {
   static void to_device(void* dst, const void* src, std::size_t bytes);
   static void fill_bytes(void* dst, int value, std::size_t bytes);
   static void synchronize();
+  // The step's read of its limits (Engine::step, run.step_overlap): start() queues the copy
+  // into pinned host memory behind the work before it and records an event; wait() blocks
+  // until that copy is done, not the work queued since.
+  struct HostRead {
+    void* pinned = nullptr;
+    std::size_t capacity = 0;
+    void* dst = nullptr;
+    std::size_t bytes = 0;
+    cudaEvent_t done = nullptr;
+    void start(void* dst, const void* src, std::size_t bytes);
+    void wait();
+    HostRead() = default;
+    HostRead(const HostRead&) = delete;
+    HostRead& operator=(const HostRead&) = delete;
+    ~HostRead();
+  };
 
   struct ReduceScratch {
     void* temp = nullptr;

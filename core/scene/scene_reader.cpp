@@ -431,7 +431,7 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
                  "max_out_fraction", "dt_collapse_steps", "checkpoint_interval", "neighbour_list", "neighbour_list_skin",
                  "neighbour_list_steps", "cell_reach",
                  "cell_cull", "position_update", "cuda_lanes", "cuda_boundary_lanes", "cuda_contact_lanes", "cuda_list_lanes",
-                 "force_route", "node_lists"});
+                 "force_route", "node_lists", "step_overlap"});
   run.dp = req_number(r, "dp", Range::positive, "m");
   run.t_end = req_number(r, "t_end", Range::positive, "s");
   run.dt_fixed = opt_number(r, "dt_fixed", Range::positive, "s");
@@ -465,6 +465,8 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   run.force_route = opt_choice(r, "force_route", routes).value_or("auto");
   static const Choices<const char*> node_lists{{"on", "on"}, {"off", "off"}};
   run.node_lists = opt_choice(r, "node_lists", node_lists).value_or("on");
+  static const Choices<const char*> overlaps{{"on", "on"}, {"off", "off"}};
+  run.step_overlap = opt_choice(r, "step_overlap", overlaps).value_or("off");
   static const Choices<const char*> updates{{"compensated", "compensated"}, {"plain", "plain"}};
   run.position_update = opt_choice(r, "position_update", updates).value_or("compensated");
   run.density_band = opt_number(r, "density_band", Range::positive, "").value_or(run.density_band);

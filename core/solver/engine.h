@@ -258,6 +258,11 @@ class Engine final : public EngineBase {
     // them; rewritten by the module's pass before every use, so never sorted or saved.
     if (boundary_->pair_rule().viscous_velocity_field && s_.viscosity != ViscosityKind::artificial)
       viscous_vel_.resize(n_);
+    // run.step_overlap: the walls' values before a queued force pass (drop_queued_force).
+    if (overlap_keeps_walls(s_, use_list_)) {
+      spec_vel_rho_.resize(n_);
+      if (viscous_vel_.size()) spec_viscous_vel_.resize(n_);
+    }
     // The wall-contact clamp's counter (boundaries/contact/wall_contact.h), when it is on.
     if (s_.wall_contact_distance > 0) {
       contact_count_.resize(n_);
@@ -289,7 +294,7 @@ class Engine final : public EngineBase {
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
                     viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes() +
-                    node_index_.bytes() + node_count_.bytes();
+                    node_index_.bytes() + node_count_.bytes() + spec_vel_rho_.bytes() + spec_viscous_vel_.bytes();
     return n_ ? b / n_ : 0;
   }
 
@@ -323,10 +328,15 @@ class Engine final : public EngineBase {
       // limits of both force passes come back in one read at its end, where the watchdog
       // looks at them (a NaN of the first pass is still there after the corrector).
       const double dt = dt_next_;
-      Exec::fill_bytes(limits_.data(), 0, limits_.bytes());
       const StepCoefficients c = coefficients(dt);
-      shift_pass_ = false;  // shifting is taken at n + 1/2 and applied by the corrector only
-      force_(*this);
+      // The first force pass at x^n; the last step may have queued it already
+      // (run.step_overlap, below). Nothing in it writes the limits buffer.
+      if (!force_queued_) {
+        shift_pass_ = false;  // shifting is taken at n + 1/2 and applied by the corrector only
+        force_(*this);
+      }
+      force_queued_ = false;
+      Exec::fill_bytes(limits_.data(), 0, limits_.bytes());
       SymplecticPredictor pre{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(), pos_.data(), vel_rho_.data(), carry()};
       if (boundary_->options().update_predictor_only) {
         pre.keep_boundary = true;
@@ -345,21 +355,46 @@ class Engine final : public EngineBase {
           limits_.data() + passes::DtTerms::K);
       wall_contact(c);
       drift_terms();
-      Exec::to_host(m, limits_.data(), sizeof(m));  // the step's one device-to-host read
+      host_read_.start(m, limits_.data(), sizeof(m));  // the step's one device-to-host read
+      r.dt = dt;
+      t_ += r.dt;
+      // run.step_overlap: the next step's first force pass needs x^(n+1) and t^(n+1), not the
+      // limits, so it is queued before the host waits for them, and the device has work while
+      // the read comes back. It serves the next step only if the list does (checked below,
+      // after the read, by the same test as always); otherwise the next step sorts and runs
+      // it again. It is queued only where the list is likely to serve: the drift measured at
+      // the last read, plus two steps' reach, within the allowance.
+      if (s_.step_overlap && s_.list_steps > 1 && list_likely_serves_two_steps()) {
+        // The module's pass writes the wall particles' values, and one whose node sees no fluid
+        // keeps its last ones: kept here, so that a pass the sort voids leaves no trace.
+        if (spec_vel_rho_.size()) {
+          spec_vel_rho_.copy_from(vel_rho_);
+          if (viscous_vel_.size()) spec_viscous_vel_.copy_from(viscous_vel_);
+        }
+        shift_pass_ = false;
+        force_(*this);
+        force_queued_ = true;
+        ++overlapped_steps_;
+      }
+      host_read_.wait();
       const double limit = std::min(dt_from(m, r), dt_from(m + passes::DtTerms::K, r));
       dt_next_ = s_.dt_fixed ? *s_.dt_fixed : limit;
-      r.dt = dt;
     }
-    t_ += r.dt;
+    if (s_.integrator == IntegratorKind::verlet) t_ += r.dt;
     ++step_;
     // Verlet's next dt comes from its next force pass: this one's, with room to grow.
     list_still_valid_ = list_serves_next_step(m, s_.integrator == IntegratorKind::verlet ? 1.5 * r.dt : dt_next_);
+    if (!list_still_valid_ && force_queued_) {  // the queued pass used a list that does not serve: the sort redoes it
+      drop_queued_force();
+      ++overlap_misses_;
+    }
     r.time = t_;
     r.step = step_;
     return r;
   }
 
   EngineState save_state() override {
+    drop_queued_force();  // the state is the step's end, as without run.step_overlap
     Exec::synchronize();
     // The step after a checkpoint rebuilds the list, as a run resumed from it does (restore
     // sorts): so a resumed run continues bit for bit (tests/cli/kill_and_resume.sh).
@@ -507,6 +542,7 @@ class Engine final : public EngineBase {
 
   // Neighbour search: key by cell, stable sort, permute the fields, cell ranges.
   void sort_particles() {
+    force_queued_ = false;  // a pass queued on the old order is void
     cells_.sort(pos_.data(), n_);
     cells_.permute(pos_, tmp4_);
     cells_.permute(vel_rho_, tmp4_);
@@ -597,7 +633,30 @@ class Engine final : public EngineBase {
       const BodyKinematics k = s_.motion.over_step(t_, dt);
       for (int b = 0; b < k.n; ++b) step = std::max(step, double(std::sqrt(norm2(k.delta[b]))));
     }
-    return std::sqrt(double(drift[0])) + 1.1 * step <= list_drift_allowance();
+    last_drift_ = std::sqrt(double(drift[0]));
+    last_reach_ = 1.1 * step;
+    return last_drift_ + last_reach_ <= list_drift_allowance();
+  }
+  // Undoes a queued first force pass (run.step_overlap): the walls' values go back to those
+  // the step ended with; the next step runs the pass again.
+  void drop_queued_force() {
+    if (!force_queued_) return;
+    force_queued_ = false;
+    if (spec_vel_rho_.size()) {
+      vel_rho_.copy_from(spec_vel_rho_);
+      if (viscous_vel_.size()) viscous_vel_.copy_from(spec_viscous_vel_);
+    }
+  }
+  // Whether, at the end of a step and before its limits are read, the list will likely serve
+  // the next step: list_serves_next_step's test with the drift of the last read (0 after a
+  // build) plus two steps' reach, this one's and the next. A guess only; the real test follows
+  // the read.
+  bool list_likely_serves_two_steps() const {
+    if (!use_list_ || s_.list_steps <= 1) return false;
+    if (list_age_ + 1 >= s_.list_steps) return false;
+    if (!s_.list_drift_check) return true;
+    const double drift = list_age_ == 0 ? 0.0 : last_drift_;
+    return drift + 2 * last_reach_ <= list_drift_allowance();
   }
 
   // The step's neighbour list, or an empty view (every query through the cell grid).
@@ -616,6 +675,8 @@ class Engine final : public EngineBase {
   int boundary_lanes() const override { return boundary_lanes_; }
   int contact_lanes() const override { return contact_lanes_; }
   int list_lanes() const override { return list_lanes_; }
+  std::int64_t overlapped_steps() const override { return overlapped_steps_; }
+  std::int64_t overlap_misses() const override { return overlap_misses_; }
   std::int64_t list_overflows() override {
     if (!use_list_) return 0;
     std::int64_t k = 0;
@@ -989,6 +1050,12 @@ class Engine final : public EngineBase {
   int boundary_lanes_ = 1;  // and in the boundary module's pass (MdbcPass, GhostPass): walkers are wall particles
   int contact_lanes_ = 1;   // and in the wall-contact clamp (run.cuda_contact_lanes)
   int list_lanes_ = 1;      // and in the neighbour-list build (run.cuda_list_lanes)
+  // run.step_overlap (Engine::step): the next step's first force pass is queued before the read
+  typename Exec::HostRead host_read_;
+  Buffer<Exec, Real4> spec_vel_rho_, spec_viscous_vel_;  // the walls' values before a queued pass
+  bool force_queued_ = false;
+  double last_drift_ = 0, last_reach_ = 0;  // list_serves_next_step's last measure, m
+  std::int64_t overlapped_steps_ = 0, overlap_misses_ = 0;
   bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)
   bool corrector_pass_ = false;  // the next force pass is the Symplectic corrector's
   Buffer<Exec, Real4> shift_, pos_carry_;

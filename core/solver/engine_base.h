@@ -62,6 +62,10 @@ class EngineBase {
   virtual int boundary_lanes() const { return 1; }  // the mDBC/ghost pass's (run.cuda_boundary_lanes)
   virtual int contact_lanes() const { return 1; }   // the wall-contact clamp's (run.cuda_contact_lanes)
   virtual int list_lanes() const { return 1; }      // the neighbour-list build's (run.cuda_list_lanes)
+  // run.step_overlap: steps whose successor's first force pass was queued before their read,
+  // and how many of those passes the next step's sort made void.
+  virtual std::int64_t overlapped_steps() const { return 0; }
+  virtual std::int64_t overlap_misses() const { return 0; }
   // Times the wall-contact clamp moved a fluid particle (boundaries/contact/wall_contact.h).
   virtual std::int64_t wall_contacts() { return 0; }
   // Checkpoints: the whole state, and a restore that continues bit for bit.

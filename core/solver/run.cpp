@@ -248,6 +248,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   j["boundary_pass_lanes"] = engine->boundary_lanes();
   j["contact_pass_lanes"] = engine->contact_lanes();
   j["list_build_lanes"] = engine->list_lanes();
+  if (setup.step_overlap)
+    j["step_overlap"] = {{"queued", engine->overlapped_steps()}, {"redone", engine->overlap_misses()}};
   if (engine->neighbour_list_on()) {
     // Particles beyond the list's capacity take the cell-grid query (correct but slower);
     // counted over the last step's list.

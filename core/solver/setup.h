@@ -100,6 +100,9 @@ struct SolverSetup {
   int cuda_list_lanes = 1;
   bool generic_force_route = false;  // run.force_route = "generic"
   bool separate_node_lists = false;  // run.node_lists = "on" (engine.h, walls_list_themselves)
+  // run.step_overlap = "on": a Symplectic step with a neighbour list queues the next step's
+  // first force pass before it waits for its own limits (Engine::step). Bit for bit the same.
+  bool step_overlap = false;
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
   // add_compensated); false: plain float32 additions.
@@ -168,5 +171,8 @@ std::uint32_t neighbour_list_capacity(const SolverSetup& s);
 // Bytes per particle of the engine's fields for a setup, with or without the neighbour list
 // (mirrors Engine's buffers; `breach check` reports it).
 std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list);
+// Whether run.step_overlap keeps a copy of the walls' values (Engine::drop_queued_force):
+// a Symplectic run whose list serves several steps, behind a module with a pass (mDBC, ghost).
+bool overlap_keeps_walls(const SolverSetup& s, bool list);
 
 }  // namespace breach

@@ -244,6 +244,48 @@ TEST(NodeLists, SecondListIsBitwiseTheCellWalkFromTheNode) {
   }
 }
 
+// run.step_overlap = "on" (Engine::step): a Symplectic step queues the next step's first force
+// pass before it reads its limits, and the next step uses it when the list still serves. The
+// pass is the one the next step would run (same list, same positions, same time), so whole
+// runs agree bit for bit with "off": water behind DBC walls, the Carbopol gate behind mDBC
+// walls (its rising gate moves the nodes between builds), water behind ghost walls; with a
+// snapshot taken between steps (it runs the module's pass again) on the overlapped run only.
+// Some steps must have been overlapped, and some of those passes redone after a sort.
+TEST(StepOverlap, RunsAreBitwiseTheStepWithoutOverlap) {
+  const std::vector<std::pair<const char*, std::vector<std::string>>> cases = {
+      {"gate2d_water.toml", {}},
+      {"gate2d_carbopol.toml", {"physics.boundary=mdbc"}},
+      {"gate2d_water.toml", {"physics.boundary=ghost"}}};
+  for (const auto& [file, extra] : cases) {
+    std::vector<std::string> sets = {"run.dp=0.01", "output.snapshot_interval=0", "run.neighbour_list=on",
+                                     "physics.integrator=symplectic"};
+    for (const auto& x : extra) sets.push_back(x);
+    std::vector<std::string> on = sets, off = sets;
+    on.push_back("run.step_overlap=on");
+    off.push_back("run.step_overlap=off");
+    const Scene sa = read_scene(testing::case_path(file), on), sb = read_scene(testing::case_path(file), off);
+    const ParticleSet ps = build_particles(sa);
+    const SolverSetup a_setup = make_setup(sa, ps), b_setup = make_setup(sb, ps);
+    ASSERT_TRUE(a_setup.step_overlap);
+    ASSERT_FALSE(b_setup.step_overlap);
+    auto a = make_engine("cpu", a_setup, ps), b = make_engine("cpu", b_setup, ps);
+    for (int k = 0; k < 200; ++k) {
+      a->step();
+      b->step();
+      if (k % 25 == 7) (void)a->snapshot();
+    }
+    const std::string what = std::string(file) + (extra.empty() ? "" : " " + extra[0]);
+    EXPECT_GT(a->overlapped_steps(), 100) << what;
+    EXPECT_LT(a->overlap_misses(), a->overlapped_steps()) << what;
+    EXPECT_EQ(b->overlapped_steps(), 0) << what;
+    EXPECT_EQ(a->list_builds(), b->list_builds()) << what;
+    std::printf("%s: %lld of 200 steps overlapped, %lld of those passes redone, %lld list builds\n", what.c_str(),
+                static_cast<long long>(a->overlapped_steps()), static_cast<long long>(a->overlap_misses()),
+                static_cast<long long>(a->list_builds()));
+    testing::expect_same_state(*a, *b, what, 1e-3);
+  }
+}
+
 // run.neighbour_list = "auto": a backend whose flag is set (CUDA) lists the neighbours for
 // every scene, one whose flag is clear (the CPU) for none; "on" and "off" override it.
 TEST(NeighbourList, AutoFollowsTheBackendsFlag) {
