@@ -501,13 +501,8 @@ BREACH_HD SymTensor strain_rate_tensor(const GridView& grid, const NeighbourList
                                        real* moment = nullptr, Lanes ln = {}) {
   real sxx = 0, syy = 0, szz = 0, sxy2 = 0, sxz2 = 0, syz2 = 0;  // sxy2 = 2 S_xy
   real m_sum = 0;
-  auto term = [&](int j, Vec3 r, real r2, const Real4& pj4, const Real4& vj4) {
-    const bool fluid_j = is_fluid(code_of(pj4));
-    const real m_j = fluid_j ? mass_fluid : mass_bound;
-    const real fr = kernel.f(sqrtf(r2));
-    Vec3 vji = xyz((!fluid_j && wall_velocity) ? wall_velocity[j] : vj4) - vi;
-    if (!fluid_j && mirror) vji = wall_mirror_factor(wall_offset, j, xi, xyz(pj4), wall_d_min) * vji;
-    const real sf = (m_j / vj4.w) * fr;
+  // One pair's share: sf = V_j W'(r)/r, vji = v_j - v_i (as the wall rule sees it).
+  auto add = [&](real sf, Vec3 vji, Vec3 r, real r2) {
     m_sum -= sf * r2;
     const Vec3 d = sf * vji;
     sxx += d.x * r.x;
@@ -517,20 +512,18 @@ BREACH_HD SymTensor strain_rate_tensor(const GridView& grid, const NeighbourList
     sxz2 += d.x * r.z + d.z * r.x;
     syz2 += d.y * r.z + d.z * r.y;
   };
+  auto term = [&](int j, Vec3 r, real r2, const Real4& pj4, const Real4& vj4) {
+    const bool fluid_j = is_fluid(code_of(pj4));
+    const real m_j = fluid_j ? mass_fluid : mass_bound;
+    const real fr = kernel.f(sqrtf(r2));
+    Vec3 vji = xyz((!fluid_j && wall_velocity) ? wall_velocity[j] : vj4) - vi;
+    if (!fluid_j && mirror) vji = wall_mirror_factor(wall_offset, j, xi, xyz(pj4), wall_d_min) * vji;
+    add((m_j / vj4.w) * fr, vji, r, r2);
+  };
   // The fluid part holds fluid particles only: the same sums as `term` gives them, without
   // its per-pair choice of mass and wall velocity (bit for bit the same values).
   auto fluid_term = [&](int, Vec3 r, real r2, const Real4&, const Real4& vj4) {
-    const real fr = kernel.f(sqrtf(r2));
-    const Vec3 vji = xyz(vj4) - vi;
-    const real sf = (mass_fluid / vj4.w) * fr;
-    m_sum -= sf * r2;
-    const Vec3 d = sf * vji;
-    sxx += d.x * r.x;
-    syy += d.y * r.y;
-    szz += d.z * r.z;
-    sxy2 += d.x * r.y + d.y * r.x;
-    sxz2 += d.x * r.z + d.z * r.x;
-    syz2 += d.y * r.z + d.z * r.y;
+    add((mass_fluid / vj4.w) * kernel.f(sqrtf(r2)), xyz(vj4) - vi, r, r2);
   };
   auto load = [&](int j) { return vel_rho[j]; };
   for_each_neighbour_loading<BREACH_RATE_WALK_PAIRS>(grid, nl, i, NeighbourPart::fluid, pos, xi, load, fluid_term, ln);

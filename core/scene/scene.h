@@ -201,7 +201,6 @@ struct RunSpec {
   int cuda_lanes = 0;                     // threads per particle in the CUDA force pass; 0 = auto
   int cuda_boundary_lanes = 0;            // threads per wall particle in the CUDA mDBC/ghost pass; 0 = auto
   int cuda_contact_lanes = 0;             // threads per fluid particle in the CUDA wall-contact clamp; 0 = auto
-  int cuda_list_lanes = 1;                // threads per particle in the CUDA neighbour-list build; 0 = auto
   // "auto": the non-Newtonian force pass of the default route (SPH rate, Morris form) is the
   // kernel compiled for it alone; "generic": the one that reads the route from its parameters
   // (the same arithmetic; for A/B timing, engine.h pick_extras)

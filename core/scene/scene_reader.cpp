@@ -430,7 +430,7 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   check_keys(r, {"dp", "t_end", "dt_fixed", "coef_dt_min", "max_steps", "backend", "density_band",
                  "max_out_fraction", "dt_collapse_steps", "checkpoint_interval", "neighbour_list", "neighbour_list_skin",
                  "neighbour_list_steps", "cell_reach",
-                 "cell_cull", "position_update", "cuda_lanes", "cuda_boundary_lanes", "cuda_contact_lanes", "cuda_list_lanes",
+                 "cell_cull", "position_update", "cuda_lanes", "cuda_boundary_lanes", "cuda_contact_lanes",
                  "force_route", "node_lists", "step_overlap"});
   run.dp = req_number(r, "dp", Range::positive, "m");
   run.t_end = req_number(r, "t_end", Range::positive, "s");
@@ -450,8 +450,8 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   static const Choices<const char*> culls{{"on", "on"}, {"off", "off"}};
   run.cell_cull = opt_choice(r, "cell_cull", culls).value_or("off");
   // Threads per walk in a CUDA pass (Lanes, core/exec/hd.h): 0 (auto) or a power of two.
-  auto lanes = [&](const char* key, int fallback = 0) {
-    const int v = static_cast<int>(opt_integer(r, key, 0, 32).value_or(fallback));
+  auto lanes = [&](const char* key) {
+    const int v = static_cast<int>(opt_integer(r, key, 0, 32).value_or(0));
     if (v & (v - 1))
       fail(r.get(key), r.key(key),
            fmt::format("expected 0 (auto) or a power of two up to 32 (1, 2, 4, 8, 16, 32), got {}", v));
@@ -460,7 +460,6 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   run.cuda_lanes = lanes("cuda_lanes");
   run.cuda_boundary_lanes = lanes("cuda_boundary_lanes");
   run.cuda_contact_lanes = lanes("cuda_contact_lanes");
-  run.cuda_list_lanes = lanes("cuda_list_lanes", 1);
   static const Choices<const char*> routes{{"auto", "auto"}, {"generic", "generic"}};
   run.force_route = opt_choice(r, "force_route", routes).value_or("auto");
   static const Choices<const char*> node_lists{{"on", "on"}, {"off", "off"}};

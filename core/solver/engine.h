@@ -182,9 +182,6 @@ class Engine final : public EngineBase {
     // The clamp's walkers are fluid particles, as the force pass's (auto: the same lanes).
     contact_lanes_ = breach::force_lanes(s_.cuda_contact_lanes > 0 ? s_.cuda_contact_lanes : s_.cuda_lanes,
                                          std::int64_t(ps.n_fluid), Exec::resident_threads());
-    // The list build's walkers are all particles (each lists its own neighbours).
-    list_lanes_ = breach::force_lanes(s_.cuda_list_lanes > 0 ? s_.cuda_list_lanes : s_.cuda_lanes, std::int64_t(n_),
-                                      Exec::resident_threads());
     cells_.reset(s_.domain, s_.support, n_, s_.cell_reach > 0 ? s_.cell_reach : Exec::cell_reach,
                  grid_skin(s_, use_list_), s_.cell_cull);
     if (use_list_) {
@@ -560,10 +557,9 @@ class Engine final : public EngineBase {
       // Node lists (neighbour_list.h): the module's pass walks the list from each wall
       // particle's ghost node, where no pass walks from the wall particle itself.
       list_at_nodes_ = uses_ghost_offsets(boundary_->prepare_kind()) && !boundary_pairs && ghost_.size();
-      Exec::for_each_lanes(n_, list_lanes_,
-                           passes::BuildNeighbourList{g, pos_.data(), nl_index_.data(), nl_count_.data(),
-                                                      std::uint32_t(n_), list_capacity_, boundary_pairs,
-                                                      list_at_nodes_ ? ghost_.data() : nullptr});
+      Exec::for_each(n_, passes::BuildNeighbourList{g, pos_.data(), nl_index_.data(), nl_count_.data(),
+                                                    std::uint32_t(n_), list_capacity_, boundary_pairs,
+                                                    list_at_nodes_ ? ghost_.data() : nullptr});
       list_boundary_pairs_ = boundary_pairs;
       // Walls that list around themselves (the strain-rate pass walks from them): with
       // run.node_lists = "on" a second list, of the fluid around each ghost node, serves the
@@ -582,7 +578,7 @@ class Engine final : public EngineBase {
         passes::BuildNeighbourList b{g, pos_.data(), node_index_.data(), node_count_.data(), std::uint32_t(n_),
                                      list_capacity_, 0, ghost_.data()};
         b.nodes_only = true;
-        Exec::for_each_lanes(n_, list_lanes_, b);
+        Exec::for_each(n_, b);
       }
       if (node_flags_) {
         if (node_fluid_.size() != n_) node_fluid_.resize(n_);
@@ -674,7 +670,6 @@ class Engine final : public EngineBase {
   int force_lanes() const override { return force_lanes_; }
   int boundary_lanes() const override { return boundary_lanes_; }
   int contact_lanes() const override { return contact_lanes_; }
-  int list_lanes() const override { return list_lanes_; }
   std::int64_t overlapped_steps() const override { return overlapped_steps_; }
   std::int64_t overlap_misses() const override { return overlap_misses_; }
   std::int64_t list_overflows() override {
@@ -1049,7 +1044,6 @@ class Engine final : public EngineBase {
   int force_lanes_ = 1;  // threads per particle in the force pass (force_lanes, setup.h)
   int boundary_lanes_ = 1;  // and in the boundary module's pass (MdbcPass, GhostPass): walkers are wall particles
   int contact_lanes_ = 1;   // and in the wall-contact clamp (run.cuda_contact_lanes)
-  int list_lanes_ = 1;      // and in the neighbour-list build (run.cuda_list_lanes)
   // run.step_overlap (Engine::step): the next step's first force pass is queued before the read
   typename Exec::HostRead host_read_;
   Buffer<Exec, Real4> spec_vel_rho_, spec_viscous_vel_;  // the walls' values before a queued pass

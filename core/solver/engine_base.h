@@ -61,7 +61,6 @@ class EngineBase {
   virtual int force_lanes() const { return 1; }
   virtual int boundary_lanes() const { return 1; }  // the mDBC/ghost pass's (run.cuda_boundary_lanes)
   virtual int contact_lanes() const { return 1; }   // the wall-contact clamp's (run.cuda_contact_lanes)
-  virtual int list_lanes() const { return 1; }      // the neighbour-list build's (run.cuda_list_lanes)
   // run.step_overlap: steps whose successor's first force pass was queued before their read,
   // and how many of those passes the next step's sort made void.
   virtual std::int64_t overlapped_steps() const { return 0; }

@@ -247,7 +247,6 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
   j["force_pass_lanes"] = engine->force_lanes();
   j["boundary_pass_lanes"] = engine->boundary_lanes();
   j["contact_pass_lanes"] = engine->contact_lanes();
-  j["list_build_lanes"] = engine->list_lanes();
   if (setup.step_overlap)
     j["step_overlap"] = {{"queued", engine->overlapped_steps()}, {"redone", engine->overlap_misses()}};
   if (engine->neighbour_list_on()) {

@@ -215,7 +215,6 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.separate_node_lists = scene.run.node_lists == "on";
   s.step_overlap = scene.run.step_overlap == "on";
   s.cuda_contact_lanes = scene.run.cuda_contact_lanes;
-  s.cuda_list_lanes = scene.run.cuda_list_lanes;
   s.compensated_positions = scene.run.position_update == "compensated";
   s.neighbour_list = scene.run.neighbour_list == "on"    ? NeighbourListMode::on
                      : scene.run.neighbour_list == "off" ? NeighbourListMode::off

@@ -94,10 +94,6 @@ struct SolverSetup {
   int cuda_lanes = 0;
   int cuda_boundary_lanes = 0;  // run.cuda_boundary_lanes: the module pass's lanes; 0 = auto (boundary_lanes)
   int cuda_contact_lanes = 0;   // run.cuda_contact_lanes: the wall-contact clamp's lanes; 0 = auto (cuda_lanes' rule)
-  // run.cuda_list_lanes: threads per particle in the neighbour-list build
-  // (BuildNeighbourList's lane form, neighbour_list.h); 0 = auto (cuda_lanes' rule over every
-  // particle); 1, the default until a GPU has timed the others: one thread per particle.
-  int cuda_list_lanes = 1;
   bool generic_force_route = false;  // run.force_route = "generic"
   bool separate_node_lists = false;  // run.node_lists = "on" (engine.h, walls_list_themselves)
   // run.step_overlap = "on": a Symplectic step with a neighbour list queues the next step's

@@ -186,68 +186,15 @@ INSTANTIATE_TEST_SUITE_P(
         LawCase{"rheology = \"herschel-bulkley\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\neta_max = 1000.0",
                 {"physics.boundary=mdbc", "run.neighbour_list=on", "run.neighbour_list_steps=10"}}));
 
-// The neighbour list built by several threads per particle (run.cuda_list_lanes,
-// BuildNeighbourList::build_in_lanes) holds the one-thread build's candidates in the same
-// order, so two CUDA runs that differ only in the build's lanes agree bit for bit: every
-// pass sums the same pairs in the same order. The scenes cover the list's kinds of rows:
-// fluid and DBC walls; a periodic axis; walls that list around their ghost node (mDBC,
-// Newtonian); walls that list around themselves, with boundary pairs, and the second list
-// around their nodes (the Carbopol gate with run.node_lists = "on"); a list serving ten steps.
-struct ListLanesCase {
+// A scene and its --set overrides.
+struct SceneCase {
   const char* scene;
   std::vector<std::string> sets;
 };
 
-class CudaListLanes : public ::testing::TestWithParam<ListLanesCase> {
- protected:
-  void SetUp() override {
-    if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
-  }
-};
-
-TEST_P(CudaListLanes, RunsAreBitwiseTheOneThreadBuild) {
-  std::vector<std::string> sets = {"run.dp=0.02", "output.snapshot_interval=0"};
-  for (const auto& s : GetParam().sets) sets.push_back(s);
-  const Scene scene = read_scene(testing::case_path(GetParam().scene), sets);
-  const ParticleSet ps = build_particles(scene);
-  SolverSetup one = make_setup(scene, ps);
-  one.cuda_list_lanes = 1;
-  auto base = make_engine("cuda", one, ps);
-  for (int k = 0; k < 150; ++k) base->step();
-  const EngineState ref = base->save_state();
-  ASSERT_EQ(base->list_lanes(), 1);
-  for (int lanes : {2, 4, 32}) {
-    SolverSetup s = one;
-    s.cuda_list_lanes = lanes;
-    auto e = make_engine("cuda", s, ps);
-    ASSERT_EQ(e->list_lanes(), lanes);
-    for (int k = 0; k < 150; ++k) e->step();
-    const EngineState st = e->save_state();
-    ASSERT_EQ(st.id, ref.id) << lanes << " lanes: the particles' order differs";
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < ref.position.size(); ++i) {
-      const Real4 a = st.position[i], b = ref.position[i], u = st.velocity_density[i], v = ref.velocity_density[i];
-      if (a.x != b.x || a.y != b.y || a.z != b.z || u.x != v.x || u.y != v.y || u.z != v.z || u.w != v.w) ++differ;
-    }
-    EXPECT_EQ(differ, 0u) << lanes << " lanes: particles whose state differs from the one-thread build's";
-    EXPECT_EQ(st.time, ref.time) << lanes << " lanes";
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Builds, CudaListLanes,
-    ::testing::Values(
-        ListLanesCase{"gate3d_water.toml", {}},
-        ListLanesCase{"gate3d_water.toml",
-                      {"domain.periodic=[\"y\"]", "domain.min=[-0.05,0.0,-0.05]",
-                       "wall.0.open_faces=[\"+z\",\"-y\",\"+y\"]", "domain.max=[1.55,0.3,0.5]"}},
-        ListLanesCase{"gate3d_water.toml", {"physics.boundary=mdbc", "run.neighbour_list_steps=10"}},
-        ListLanesCase{"gate3d_carbopol.toml", {"physics.boundary=mdbc", "run.node_lists=on"}},
-        ListLanesCase{"gate3d_carbopol.toml", {"physics.boundary=mdbc", "run.node_lists=off"}}));
-
 // run.step_overlap on the device: the next step's first force pass queued before the step's
 // read of its limits (Engine::step) changes no bit of the run (StepOverlap.* on the CPU).
-class CudaStepOverlap : public ::testing::TestWithParam<ListLanesCase> {
+class CudaStepOverlap : public ::testing::TestWithParam<SceneCase> {
  protected:
   void SetUp() override {
     if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
@@ -275,9 +222,9 @@ TEST_P(CudaStepOverlap, RunsAreBitwiseTheStepWithoutOverlap) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, CudaStepOverlap,
-    ::testing::Values(ListLanesCase{"gate3d_water.toml", {}},
-                      ListLanesCase{"gate3d_water.toml", {"physics.boundary=ghost", "physics.viscosity=laminar"}},
-                      ListLanesCase{"gate3d_carbopol.toml", {"physics.boundary=mdbc"}}));
+    ::testing::Values(SceneCase{"gate3d_water.toml", {}},
+                      SceneCase{"gate3d_water.toml", {"physics.boundary=ghost", "physics.viscosity=laminar"}},
+                      SceneCase{"gate3d_carbopol.toml", {"physics.boundary=mdbc"}}));
 
 // The 3D gate dam break over the whole run: the front position of the two backends agrees
 // within 1 % at every probe time once the front has left the gate.

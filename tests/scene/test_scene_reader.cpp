@@ -501,7 +501,6 @@ const BadCase kBadCases[] = {
      "expected 0 (auto) or a power of two up to 32 (1, 2, 4, 8, 16, 32), got 6"},
     {"cuda_contact_lanes_not_power_of_two.toml", {}, nullptr, 10, "run.cuda_contact_lanes",
      "expected 0 (auto) or a power of two up to 32 (1, 2, 4, 8, 16, 32), got 12"},
-    {"cuda_list_lanes_out_of_range.toml", {}, nullptr, 10, "run.cuda_list_lanes", "expected an integer >= 0 and <= 32, got 48"},
     {"shifting_positive_coefficient.toml", {}, nullptr, 17, "physics.shifting_coefficient",
      "expected a negative number A in dr = A h |v| dt grad C"},
     {"shifting_free_surface_too_large.toml", {}, nullptr, 17, "physics.shifting_free_surface",
