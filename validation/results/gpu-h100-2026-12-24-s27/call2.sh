@@ -2,7 +2,7 @@
 # Session 27, device call 2 (asks for an H100: call 1 got an H200). Carry .device-carry-packed made by
 #   bash .ci/device-pack build-cuda c1=/tmp/c1_27
 # with
-#   breach     this session's build with run.node_lists = "on" by default, the strain-rate
+#   breach     73ad03e: this session's build with run.node_lists = "on" by default, the strain-rate
 #              walk's fluid part without the per-pair wall choices, and run.step_overlap
 #   breach_c1  call 1's build (c27cc42)
 # Stages (results in /tmp/call2, packed into $OUT/call2.tgz after each; check.tgz, ab.tgz,
