@@ -9,10 +9,10 @@
 # kernel_sweep.tgz beside it):
 #  1. CpuGpuRun.GateFrontAgreesWithinOnePercent, the whole-run CPU-GPU front test (the CPU
 #     run on the host's 16 cores);
-#  2. breach against breach_c1, two rounds, node lists on in both: the gates and the
-#     DualSPHysics case at 107 k with DBC and mDBC;
-#  3. run.step_overlap off and on: bench rows, and whole runs of the DualSPHysics case at
+#  2. run.step_overlap off and on: bench rows, and whole runs of the DualSPHysics case at
 #     107 k to 0.4 s (DBC, mDBC);
+#  3. breach against breach_c1, two rounds, node lists on in both: the gates and the
+#     DualSPHysics case at 107 k with DBC and mDBC;
 #  4. the Carbopol gate with run.cuda_lanes 1, 2 and 4 (auto: 2);
 #  5. the scaling series, twice, with run.step_overlap on;
 #  6. where StrainRatePass's and ForcePass's warps wait on the Carbopol gate (ncu source counters).
@@ -28,9 +28,6 @@ echo "== t=$SECONDS whole-run front test"
 BREACH_TEST_OUT=$R WHOLE_TIMEOUT=400 STAGES=W bash .ci/device-check
 cp /tmp/check/gpu_whole.log $R/ 2>/dev/null
 grep -E "gate front|OK \]|FAILED" $R/gpu_whole.log
-snap; echo "== t=$SECONDS ab rows"
-ROUNDS=2 BENCHES=carbopol_gate_300k_mdbc,water_gate_300k_mdbc,dsph_107k,dsph_107k_mdbc SETS="run.node_lists=on" TAG=rows bash .ci/device-ab
-cp -r /tmp/ab $R/
 snap; echo "== t=$SECONDS step overlap"
 mkdir -p $R/overlap
 for r in 1 2; do
@@ -47,6 +44,9 @@ for r in 1 2; do
     done
   done
 done 2>&1 | tee $R/overlap/log.txt
+snap; echo "== t=$SECONDS ab rows"
+ROUNDS=2 BENCHES=carbopol_gate_300k_mdbc,water_gate_300k_mdbc,dsph_107k,dsph_107k_mdbc SETS="run.node_lists=on" TAG=rows bash .ci/device-ab
+cp -r /tmp/ab $R/
 snap; echo "== t=$SECONDS lanes"
 for r in 1 2; do
   for l in 1 2 4; do
@@ -62,7 +62,7 @@ for r in 1 2; do
 done
 echo "== t=$SECONDS stalls"
 for k in StrainRatePass ForcePass; do
-  KERNEL=$k BENCH=carbopol_gate_300k_mdbc SOURCE=1 COUNT=10 timeout 150 bash .ci/device-kernel-sweep > $R/sweep_$k.log 2>&1
+  KERNEL=$k BENCH=carbopol_gate_300k_mdbc SOURCE=1 COUNT=10 timeout 100 bash .ci/device-kernel-sweep > $R/sweep_$k.log 2>&1
   echo "sweep $k rc=$?"; tail -n 5 $R/sweep_$k.log
   mkdir -p $R/sweep_$k && cp /tmp/kernel_sweep/* $R/sweep_$k/ 2>/dev/null; rm -rf /tmp/kernel_sweep
   snap
