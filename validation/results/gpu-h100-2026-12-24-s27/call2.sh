@@ -7,10 +7,10 @@
 #   breach_c1  call 1's build (c27cc42)
 # Stages (results in /tmp/call2, packed into $OUT/call2.tgz after each; check.tgz, ab.tgz,
 # kernel_sweep.tgz beside it):
-#  1. CpuGpuRun.GateFrontAgreesWithinOnePercent, the whole-run CPU-GPU front test (the CPU
-#     run on the host's 16 cores);
-#  2. run.step_overlap off and on: bench rows, and whole runs of the DualSPHysics case at
+#  1. run.step_overlap off and on: bench rows, and whole runs of the DualSPHysics case at
 #     107 k to 0.4 s (DBC, mDBC);
+#  2. CpuGpuRun.GateFrontAgreesWithinOnePercent, the whole-run CPU-GPU front test (the CPU
+#     run on the host's 16 cores);
 #  3. breach against breach_c1, two rounds, node lists on in both: the gates and the
 #     DualSPHysics case at 107 k with DBC and mDBC;
 #  4. the Carbopol gate with run.cuda_lanes 1, 2 and 4 (auto: 2);
@@ -24,11 +24,7 @@ R=/tmp/call2
 snap() { tar czf $OUT/call2.tgz -C /tmp call2; }
 mkdir -p $R
 nvidia-smi --query-gpu=name,driver_version,clocks.max.sm --format=csv | tee $R/gpu.txt
-echo "== t=$SECONDS whole-run front test"
-BREACH_TEST_OUT=$R WHOLE_TIMEOUT=400 STAGES=W bash .ci/device-check
-cp /tmp/check/gpu_whole.log $R/ 2>/dev/null
-grep -E "gate front|OK \]|FAILED" $R/gpu_whole.log
-snap; echo "== t=$SECONDS step overlap"
+echo "== t=$SECONDS step overlap"
 mkdir -p $R/overlap
 for r in 1 2; do
   for o in off on; do
@@ -44,6 +40,10 @@ for r in 1 2; do
     done
   done
 done 2>&1 | tee $R/overlap/log.txt
+snap; echo "== t=$SECONDS whole-run front test"
+BREACH_TEST_OUT=$R WHOLE_TIMEOUT=400 STAGES=W bash .ci/device-check
+cp /tmp/check/gpu_whole.log $R/ 2>/dev/null
+grep -E "gate front|OK \]|FAILED" $R/gpu_whole.log
 snap; echo "== t=$SECONDS ab rows"
 ROUNDS=2 BENCHES=carbopol_gate_300k_mdbc,water_gate_300k_mdbc,dsph_107k,dsph_107k_mdbc SETS="run.node_lists=on" TAG=rows bash .ci/device-ab
 cp -r /tmp/ab $R/
