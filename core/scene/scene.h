@@ -210,7 +210,7 @@ struct RunSpec {
   // that pass walk the cell grid from the node (engine.h sort_particles). "off" until "on" is
   // timed on a GPU: it costs 4 x the list capacity bytes per particle.
   std::string node_lists = "on";
-  std::string step_overlap = "off";       // queue the next step's first force pass before the step's read
+  std::string step_overlap = "auto";      // queue the next step's first force pass before the step's read
   // Watchdog (every step): the run stops with a diagnostic and keeps the last good state
   double density_band = 0.3;              // fluid density must stay within rho0 (1 +- band)
   double max_out_fraction = 0.01;         // fraction of fluid particles allowed to leave

@@ -464,8 +464,8 @@ void Reader::read_run(const Tbl& r, RunSpec& run) {
   run.force_route = opt_choice(r, "force_route", routes).value_or("auto");
   static const Choices<const char*> node_lists{{"on", "on"}, {"off", "off"}};
   run.node_lists = opt_choice(r, "node_lists", node_lists).value_or("on");
-  static const Choices<const char*> overlaps{{"on", "on"}, {"off", "off"}};
-  run.step_overlap = opt_choice(r, "step_overlap", overlaps).value_or("off");
+  static const Choices<const char*> overlaps{{"auto", "auto"}, {"on", "on"}, {"off", "off"}};
+  run.step_overlap = opt_choice(r, "step_overlap", overlaps).value_or("auto");
   static const Choices<const char*> updates{{"compensated", "compensated"}, {"plain", "plain"}};
   run.position_update = opt_choice(r, "position_update", updates).value_or("compensated");
   run.density_band = opt_number(r, "density_band", Range::positive, "").value_or(run.density_band);

@@ -96,8 +96,9 @@ struct SolverSetup {
   int cuda_contact_lanes = 0;   // run.cuda_contact_lanes: the wall-contact clamp's lanes; 0 = auto (cuda_lanes' rule)
   bool generic_force_route = false;  // run.force_route = "generic"
   bool separate_node_lists = false;  // run.node_lists = "on" (engine.h, walls_list_themselves)
-  // run.step_overlap = "on": a Symplectic step with a neighbour list queues the next step's
-  // first force pass before it waits for its own limits (Engine::step). Bit for bit the same.
+  // run.step_overlap ("on", or "auto" behind DBC walls): a Symplectic step with a neighbour
+  // list queues the next step's first force pass before it waits for its own limits
+  // (Engine::step). Bit for bit the same.
   bool step_overlap = false;
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
