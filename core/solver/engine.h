@@ -361,7 +361,7 @@ class Engine final : public EngineBase {
       // after the read, by the same test as always); otherwise the next step sorts and runs
       // it again. It is queued only where the list is likely to serve: the drift measured at
       // the last read, plus two steps' reach, within the allowance.
-      if (s_.step_overlap && s_.list_steps > 1 && list_likely_serves_two_steps()) {
+      if (s_.step_overlap && list_likely_serves_two_steps()) {
         // The module's pass writes the wall particles' values, and one whose node sees no fluid
         // keeps its last ones: kept here, so that a pass the sort voids leaves no trace.
         if (spec_vel_rho_.size()) {
