@@ -126,6 +126,7 @@ struct GhostPass {
   bool inviscid_wall_velocity = false;  // physics.ghost_inviscid_velocity = "wall" (see the header)
   NeighbourListView nl{};  // node lists (neighbour_list.h), or empty: the cell grid around the node
   const std::uint32_t* node_fluid = nullptr;  // passes::NodeSeesFluid's flags, or null
+  real* press = nullptr;  // the pressure of each density written (SolverSetup::fused_pressure), or null
 
   // ln: this thread's share of the node's walk (Lanes, core/exec/hd.h); lane 0 writes.
   BREACH_HD void operator()(int i, Lanes ln = {}) const {
@@ -210,6 +211,7 @@ struct GhostPass {
     const Vec3 nrm = (real(1) / gl) * g;
     const Vec3 v_slip = inviscid_wall_velocity ? v_wall : vg - (real(2) * dot(vg - v_wall, nrm)) * nrm;
     vel_rho[i] = Real4{v_slip.x, v_slip.y, v_slip.z, rho_b};
+    eos.store(press, i, rho_b);
     if (viscous_velocity) {
       Vec3 v_ns = real(2) * v_wall - vg;
       if constexpr (K == 5) {
@@ -230,6 +232,7 @@ struct GhostPass {
   // A ghost without fluid at its node: rest density, the wall's velocity.
   BREACH_HD void plain(int i, Vec3 v_wall) const {
     vel_rho[i] = Real4{v_wall.x, v_wall.y, v_wall.z, eos.rho0};
+    eos.store(press, i, eos.rho0);
     if (viscous_velocity) viscous_velocity[i] = Real4{v_wall.x, v_wall.y, v_wall.z, 0};
   }
 };

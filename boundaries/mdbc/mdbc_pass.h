@@ -37,6 +37,7 @@
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
 #include "core/neighbours/neighbour_list.h"
+#include "core/physics/eos_tait.h"
 #include "core/physics/small_solve.h"
 #include "core/time/integrators.h"
 
@@ -76,6 +77,9 @@ struct MdbcPass {
   real condition_max = kCorrectedConditionMax;  // the corrected values' condition-number bound (small_solve.h)
   NeighbourListView nl{};  // node lists (neighbour_list.h), or empty: the cell grid around the node
   const std::uint32_t* node_fluid = nullptr;  // passes::NodeSeesFluid's flags, or null
+  // The pressure of each density written (SolverSetup::fused_pressure), or null.
+  real* press = nullptr;
+  TaitEos eos{};
 
   // ln: this thread's share of the node's walk (Lanes, core/exec/hd.h); lane 0 writes.
   BREACH_HD void operator()(int i, Lanes ln = {}) const {
@@ -91,7 +95,10 @@ struct MdbcPass {
     if (viscous_velocity && ln.lane == 0) viscous_velocity[i] = Real4{v_wall.x, v_wall.y, v_wall.z, 0};  // unless set below
     if (!has_ghost_node(g4)) return;
     if (dry) {  // the node sees no fluid: as the Shepard test below
-      if (ln.lane == 0) vel_rho[i] = Real4{v_wall.x, v_wall.y, v_wall.z, rho0};
+      if (ln.lane == 0) {
+        vel_rho[i] = Real4{v_wall.x, v_wall.y, v_wall.z, rho0};
+        eos.store(press, i, rho0);
+      }
       return;
     }
     const Vec3 xg = Vec3{p4.x + g4.x, p4.y + g4.y, p4.z + g4.z};
@@ -119,6 +126,7 @@ struct MdbcPass {
     if (shepard < real(0.1)) {  // the ghost node sees (almost) no fluid
       out = Real4{v_wall.x, v_wall.y, v_wall.z, rho0};
       vel_rho[i] = out;
+      eos.store(press, i, rho0);
       return;
     }
     real rho = sys.b[0][0] / shepard;  // the Shepard value
@@ -153,6 +161,7 @@ struct MdbcPass {
     out.y = vb.y;
     out.z = vb.z;
     vel_rho[i] = out;
+    eos.store(press, i, out.w);
   }
 };
 

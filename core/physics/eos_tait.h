@@ -32,6 +32,11 @@ struct TaitEos {
   }
   // Inverse: the density at which the EOS gives pressure p (p > p_b - B).
   BREACH_HD real density(real p) const { return rho0 * powf(real(1) + (p - p_back) / b, real(1) / gamma); }
+  // A kernel that writes particle i's density rho keeps the pressure buffer `press` (null:
+  // none) in step: press[i] = pressure(rho), as PressurePass would compute it.
+  BREACH_HD void store(real* press, int i, real rho) const {
+    if (press) press[i] = pressure(rho);
+  }
 };
 
 }  // namespace breach

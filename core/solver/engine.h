@@ -316,6 +316,7 @@ class Engine final : public EngineBase {
       VerletUpdate u{coefficients(dt), euler, real(s_.verlet_filter), pos_.data(), vel_rho_.data(), vel_rho_prev_.data(),
                      ace_drho_.data(), shift_out(), shift_params(), carry()};
       Exec::for_each(n_, u);
+      press_valid_ = false;  // VerletUpdate writes densities without their pressures
       wall_contact(u.c);
       if (drift_terms())  // Verlet's dt came before its update: a second, small read
         Exec::to_host(m + kDriftSlot, limits_.data() + kDriftSlot, passes::DriftTerms::K * sizeof(real));
@@ -335,6 +336,8 @@ class Engine final : public EngineBase {
       force_queued_ = false;
       Exec::fill_bytes(limits_.data(), 0, limits_.bytes());
       SymplecticPredictor pre{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(), pos_.data(), vel_rho_.data(), carry()};
+      pre.press = fused_press();
+      pre.eos = eos_();
       if (boundary_->options().update_predictor_only) {
         pre.keep_boundary = true;
         pre.keep_nodes = boundary_->prepare_kind() == BoundaryPrepareKind::ghost_nodes ? ghost_.data() : nullptr;
@@ -346,10 +349,12 @@ class Engine final : public EngineBase {
       force_(*this);
       corrector_pass_ = false;
       using CorrectorAndTerms = passes::TermsThenUpdate<passes::DtTerms, SymplecticCorrector>;
-      Exec::template max_reduce<CorrectorAndTerms::K>(
-          n_, CorrectorAndTerms{dt_terms_of(), SymplecticCorrector{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(),
-                                                                   pos_.data(), vel_rho_.data(), shift_out(), shift_params(), carry()}},
-          limits_.data() + passes::DtTerms::K);
+      SymplecticCorrector cor{c, pos0_.data(), vel_rho0_.data(), ace_drho_.data(), pos_.data(), vel_rho_.data(),
+                              shift_out(), shift_params(), carry()};
+      cor.press = fused_press();
+      cor.eos = eos_();
+      Exec::template max_reduce<CorrectorAndTerms::K>(n_, CorrectorAndTerms{dt_terms_of(), cor},
+                                                      limits_.data() + passes::DtTerms::K);
       wall_contact(c);
       drift_terms();
       host_read_.start(m, limits_.data(), sizeof(m));  // the step's one device-to-host read
@@ -420,6 +425,7 @@ class Engine final : public EngineBase {
     verlet_counter_ = st.verlet_counter;
     pos_.upload(st.position);
     vel_rho_.upload(st.velocity_density);
+    press_valid_ = false;
     if (vel_rho_prev_.size()) vel_rho_prev_.upload(st.velocity_density_prev);
     if (pos_carry_.size()) {  // a checkpoint without remainders (plain, or older) starts from 0
       if (st.position_carry.size() == n_) pos_carry_.upload(st.position_carry);
@@ -540,6 +546,7 @@ class Engine final : public EngineBase {
   // Neighbour search: key by cell, stable sort, permute the fields, cell ranges.
   void sort_particles() {
     force_queued_ = false;  // a pass queued on the old order is void
+    press_valid_ = false;   // the pressures are not permuted: the next force pass computes them
     cells_.sort(pos_.data(), n_);
     cells_.permute(pos_, tmp4_);
     cells_.permute(vel_rho_, tmp4_);
@@ -639,6 +646,7 @@ class Engine final : public EngineBase {
     if (!force_queued_) return;
     force_queued_ = false;
     if (spec_vel_rho_.size()) {
+      press_valid_ = false;
       vel_rho_.copy_from(spec_vel_rho_);
       if (viscous_vel_.size()) viscous_vel_.copy_from(spec_viscous_vel_);
     }
@@ -826,6 +834,8 @@ class Engine final : public EngineBase {
                            boundary_->options().slip, bk, pos_.data(), ghost_.data(),
                            vel_rho_.data(), viscous_vel_.size() ? viscous_vel_.data() : nullptr,
                            real(boundary_->options().condition_max)};
+        m.press = fused_press();
+        m.eos = eos_();
         m.nl = node_list();
         m.node_fluid = node_flags_ ? node_fluid_.data() : nullptr;
         Exec::for_each_lanes(n_, boundary_lanes_, m);
@@ -837,6 +847,7 @@ class Engine final : public EngineBase {
                              real(boundary_->options().condition_max),
                              boundary_->options().quadratic_noslip,
                              boundary_->options().inviscid_wall_velocity};
+        gp.press = fused_press();
         gp.nl = node_list();
         gp.node_fluid = node_flags_ ? node_fluid_.data() : nullptr;
         Exec::for_each_lanes(n_, boundary_lanes_, gp);
@@ -866,7 +877,12 @@ class Engine final : public EngineBase {
       if (e.s_.shear_rate == ShearRateKind::sph)
         passes::StrainRateLauncher<Exec, Kernel>::run(e, k);
     }
-    Exec::for_each(e.n_, PressurePass{e.eos_(), e.vel_rho_.data(), e.press_.data()});
+    // Every density written since the last PressurePass came with its pressure (fused_press):
+    // after the first force pass of a run, a sort or a Verlet step, this pass only.
+    if (!e.press_valid_) {
+      Exec::for_each(e.n_, PressurePass{e.eos_(), e.vel_rho_.data(), e.press_.data()});
+      e.press_valid_ = e.s_.fused_pressure;
+    }
     ForcePass<Kernel, V, D, Extras, Route> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.press_.data(), e.sps_.data(),
                               e.nu_.data(), e.ace_drho_.data(), e.visc_dt_.data(), e.nu_.data(),
                               e.body_force_.data()};
@@ -1048,6 +1064,12 @@ class Engine final : public EngineBase {
   typename Exec::HostRead host_read_;
   Buffer<Exec, Real4> spec_vel_rho_, spec_viscous_vel_;  // the walls' values before a queued pass
   bool force_queued_ = false;
+  // press_ holds the EOS pressure of every particle's density (SolverSetup::fused_pressure):
+  // set by PressurePass, kept by every kernel given fused_press(), cleared by whatever writes
+  // densities without their pressures (a sort, an upload, Verlet's update, a restore of the
+  // walls' values).
+  bool press_valid_ = false;
+  real* fused_press() { return s_.fused_pressure ? press_.data() : nullptr; }
   double last_drift_ = 0, last_reach_ = 0;  // list_serves_next_step's last measure, m
   std::int64_t overlapped_steps_ = 0, overlap_misses_ = 0;
   bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)

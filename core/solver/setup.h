@@ -100,6 +100,11 @@ struct SolverSetup {
   // list queues the next step's first force pass before it waits for its own limits
   // (Engine::step). Bit for bit the same.
   bool step_overlap = false;
+  // The EOS pressure written by the kernels that write the density (the Symplectic predictor
+  // and corrector, the mDBC and ghost passes), so a force pass after them needs no
+  // PressurePass of its own (Engine::press_valid_). Bit for bit the same; false runs the
+  // PressurePass before every force pass (tests compare the two). Not a scene key.
+  bool fused_pressure = true;
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
   // add_compensated); false: plain float32 additions.

@@ -6,6 +6,7 @@
 
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
+#include "core/physics/eos_tait.h"
 #include "core/physics/shifting.h"
 
 namespace breach {
@@ -172,6 +173,9 @@ struct SymplecticPredictor {
   // others integrate continuity as DBC walls).
   bool keep_boundary = false;
   const Real4* keep_nodes = nullptr;
+  // The pressure of every density written (SolverSetup::fused_pressure), or null.
+  real* press = nullptr;
+  TaitEos eos{};
 
   BREACH_HD void operator()(int i) const {
     const Real4 p0 = pos[i];
@@ -195,10 +199,12 @@ struct SymplecticPredictor {
       Real4 v{v0.x + hdt * f.x, v0.y + hdt * f.y, v0.z + hdt * f.z, v0.w + hdt * a.w};
       pos[i] = p;  // no domain test at the half step; the corrector decides
       vel_rho[i] = v;
+      eos.store(press, i, v.w);
     } else {
       Real4 v = v0;
       v.w = rmax(v0.w + hdt * a.w, c.rho0);
       vel_rho[i] = v;
+      eos.store(press, i, v.w);
     }
   }
 };
@@ -213,6 +219,8 @@ struct SymplecticCorrector {
   const Real4* shift = nullptr;  // grad C and div r at n + 1/2 (core/physics/shifting.h), or null
   ShiftParams shifting{};
   Real4* carry = nullptr;        // position rounding remainders (add_compensated), or null: plain
+  real* press = nullptr;         // the pressure of the density written (SolverSetup::fused_pressure), or null
+  TaitEos eos{};
 
   BREACH_HD void operator()(int i) const {
     Real4 p = pos0[i];
@@ -242,6 +250,7 @@ struct SymplecticCorrector {
     }
     pos[i] = p;
     vel_rho[i] = out;
+    eos.store(press, i, out.w);
     if (carry) carry[i] = rem;
   }
 };

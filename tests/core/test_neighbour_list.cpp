@@ -286,6 +286,46 @@ TEST(StepOverlap, RunsAreBitwiseTheStepWithoutOverlap) {
   }
 }
 
+// SolverSetup::fused_pressure: the kernels that write densities (the Symplectic predictor and
+// corrector, the mDBC and ghost passes) write their EOS pressures too, so a force pass runs
+// PressurePass only after a sort, a Verlet step or a restore. The pressures are the same
+// numbers, so whole runs agree bit for bit with a PressurePass before every force pass:
+// water behind DBC walls (with the step overlap), the Carbopol gate behind mDBC walls (also
+// with the corrector reusing the predictor's wall values), water behind ghost walls, and
+// Verlet; with snapshots on the fused run (the module's pass again) and a checkpoint restored.
+TEST(FusedPressure, RunsAreBitwiseAPressurePassPerForcePass) {
+  const std::vector<std::pair<const char*, std::vector<std::string>>> cases = {
+      {"gate2d_water.toml", {"physics.integrator=symplectic", "run.step_overlap=on"}},
+      {"gate2d_carbopol.toml", {"physics.boundary=mdbc", "physics.integrator=symplectic"}},
+      {"gate2d_carbopol.toml",
+       {"physics.boundary=mdbc", "physics.integrator=symplectic", "physics.boundary_update=predictor"}},
+      {"gate2d_water.toml", {"physics.boundary=ghost", "physics.integrator=symplectic"}},
+      {"gate2d_water.toml", {"physics.boundary=mdbc", "physics.integrator=verlet"}}};
+  for (const auto& [file, extra] : cases) {
+    std::vector<std::string> sets = {"run.dp=0.01", "output.snapshot_interval=0", "run.neighbour_list=on"};
+    for (const auto& x : extra) sets.push_back(x);
+    const Scene scene = read_scene(testing::case_path(file), sets);
+    const ParticleSet ps = build_particles(scene);
+    SolverSetup fused = make_setup(scene, ps), plain = fused;
+    ASSERT_TRUE(fused.fused_pressure);
+    plain.fused_pressure = false;
+    auto a = make_engine("cpu", fused, ps), b = make_engine("cpu", plain, ps);
+    std::string what = file;
+    for (const auto& x : extra) what += " " + x;
+    for (int k = 0; k < 200; ++k) {
+      a->step();
+      b->step();
+      if (k % 25 == 7) (void)a->snapshot();
+      if (k == 120) {  // both: a restore sorts, and the sort order decides the sums' order
+        a->restore_state(a->save_state());
+        b->restore_state(b->save_state());
+      }
+    }
+    EXPECT_GT(a->list_builds(), 1) << what;
+    testing::expect_same_state(*a, *b, what, 1e-3);
+  }
+}
+
 // run.neighbour_list = "auto": a backend whose flag is set (CUDA) lists the neighbours for
 // every scene, one whose flag is clear (the CPU) for none; "on" and "off" override it.
 TEST(NeighbourList, AutoFollowsTheBackendsFlag) {

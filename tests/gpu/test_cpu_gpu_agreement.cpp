@@ -133,6 +133,13 @@ struct LawCase {
   const char* material;  // the TOML lines of the material after name/density
   std::vector<std::string> sets;
 };
+// Test names (ctest shows the printed value): the law's name and the overrides.
+void PrintTo(const LawCase& c, std::ostream* os) {
+  const std::string m = c.material;
+  const auto q = m.find('"');
+  *os << (q == std::string::npos ? m : m.substr(q + 1, m.find('"', q + 1) - q - 1));
+  for (const auto& x : c.sets) *os << " " << x;
+}
 
 std::string with_material(const std::string& text, const std::string& material) {
   const auto b = text.find("[[material]]");
@@ -191,6 +198,10 @@ struct SceneCase {
   const char* scene;
   std::vector<std::string> sets;
 };
+void PrintTo(const SceneCase& c, std::ostream* os) {
+  *os << c.scene;
+  for (const auto& x : c.sets) *os << " " << x;
+}
 
 // run.step_overlap on the device: the next step's first force pass queued before the step's
 // read of its limits (Engine::step) changes no bit of the run (StepOverlap.* on the CPU).
@@ -225,6 +236,41 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(SceneCase{"gate3d_water.toml", {}},
                       SceneCase{"gate3d_water.toml", {"physics.boundary=ghost", "physics.viscosity=laminar"}},
                       SceneCase{"gate3d_carbopol.toml", {"physics.boundary=mdbc"}}));
+
+// SolverSetup::fused_pressure on the device: the pressures written by the kernels that write
+// the densities are PressurePass's numbers, so whole runs agree bit for bit with a
+// PressurePass before every force pass (FusedPressure.* on the CPU).
+class CudaFusedPressure : public ::testing::TestWithParam<SceneCase> {
+ protected:
+  void SetUp() override {
+    if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
+  }
+};
+
+TEST_P(CudaFusedPressure, RunsAreBitwiseAPressurePassPerForcePass) {
+  std::vector<std::string> sets = {"run.dp=0.02", "output.snapshot_interval=0"};
+  for (const auto& s : GetParam().sets) sets.push_back(s);
+  const Scene scene = read_scene(testing::case_path(GetParam().scene), sets);
+  const ParticleSet ps = build_particles(scene);
+  SolverSetup fused = make_setup(scene, ps), plain = fused;
+  ASSERT_TRUE(fused.fused_pressure);
+  plain.fused_pressure = false;
+  auto a = make_engine("cuda", fused, ps), b = make_engine("cuda", plain, ps);
+  for (int k = 0; k < 200; ++k) {
+    a->step();
+    b->step();
+    if (k % 25 == 7) (void)a->snapshot();
+  }
+  testing::expect_same_state(*a, *b, GetParam().scene, 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, CudaFusedPressure,
+    ::testing::Values(SceneCase{"gate3d_water.toml", {}},
+                      SceneCase{"gate3d_water.toml", {"physics.boundary=ghost", "physics.viscosity=laminar"}},
+                      SceneCase{"gate3d_water.toml", {"physics.boundary=mdbc", "physics.integrator=verlet"}},
+                      SceneCase{"gate3d_carbopol.toml", {"physics.boundary=mdbc"}},
+                      SceneCase{"gate3d_carbopol.toml", {"physics.boundary=mdbc", "physics.boundary_update=predictor"}}));
 
 // The 3D gate dam break over the whole run: the front position of the two backends agrees
 // within 1 % at every probe time once the front has left the gate.
