@@ -77,6 +77,21 @@ struct TermsThenUpdate {
   }
 };
 
+// TermsThenUpdate with maxima of the particle after its update too (After, e.g. DriftTerms,
+// which reads only particle i's fields): K = Terms::K + After::K values in one reduction.
+template <class Terms, class Update, class After>
+struct TermsUpdateTerms {
+  static constexpr int K = Terms::K + After::K;
+  Terms terms;
+  Update update;
+  After after;
+  BREACH_HD void operator()(int i, real* out) const {
+    terms(i, out);
+    update(i);
+    after(i, out + Terms::K);
+  }
+};
+
 // How far the particles may have strayed from where the neighbour list was built
 // (neighbour_list.h, its drift check), in one reduction after a step: the largest
 // |x - x_build|^2 (minimum image on periodic axes; 3e38 for a particle whose code changed
@@ -353,10 +368,17 @@ class Engine final : public EngineBase {
                               shift_out(), shift_params(), carry()};
       cor.press = fused_press();
       cor.eos = eos_();
-      Exec::template max_reduce<CorrectorAndTerms::K>(n_, CorrectorAndTerms{dt_terms_of(), cor},
-                                                      limits_.data() + passes::DtTerms::K);
-      wall_contact(c);
-      drift_terms();
+      if (drift_in_corrector()) {  // the drift maxima land in kDriftSlot, right after the corrector's
+        static_assert(kDriftSlot == 2 * passes::DtTerms::K);
+        using CorrectorAndDrift = passes::TermsUpdateTerms<passes::DtTerms, SymplecticCorrector, passes::DriftTerms>;
+        Exec::template max_reduce<CorrectorAndDrift::K>(n_, CorrectorAndDrift{dt_terms_of(), cor, drift_terms_of()},
+                                                        limits_.data() + passes::DtTerms::K);
+      } else {
+        Exec::template max_reduce<CorrectorAndTerms::K>(n_, CorrectorAndTerms{dt_terms_of(), cor},
+                                                        limits_.data() + passes::DtTerms::K);
+        wall_contact(c);
+        drift_terms();
+      }
       host_read_.start(m, limits_.data(), sizeof(m));  // the step's one device-to-host read
       r.dt = dt;
       t_ += r.dt;
@@ -608,11 +630,16 @@ class Engine final : public EngineBase {
     return 0.5 * (r_list - s_.support);
   }
   // After a step: the reduction of DriftTerms into the limits buffer (read with the limits).
+  passes::DriftTerms drift_terms_of() { return passes::DriftTerms{grid(), pos_.data(), pos_build_.data(), vel_rho_.data()}; }
   bool drift_terms() {
     if (!use_list_ || s_.list_steps <= 1) return false;
-    Exec::template max_reduce<passes::DriftTerms::K>(
-        n_, passes::DriftTerms{grid(), pos_.data(), pos_build_.data(), vel_rho_.data()}, limits_.data() + kDriftSlot);
+    Exec::template max_reduce<passes::DriftTerms::K>(n_, drift_terms_of(), limits_.data() + kDriftSlot);
     return true;
+  }
+  // Whether the Symplectic corrector's kernel takes the drift maxima (SolverSetup::fused_passes):
+  // a list kept over steps, and no wall-contact clamp to move particles after the corrector.
+  bool drift_in_corrector() const {
+    return s_.fused_passes && use_list_ && s_.list_steps > 1 && !contact_count_.size();
   }
   // Whether the next step may keep this list (and skip the sort): it has served fewer than
   // list_steps steps and no particle can move more than the allowance from its place at the
@@ -881,7 +908,7 @@ class Engine final : public EngineBase {
     // after the first force pass of a run, a sort or a Verlet step, this pass only.
     if (!e.press_valid_) {
       Exec::for_each(e.n_, PressurePass{e.eos_(), e.vel_rho_.data(), e.press_.data()});
-      e.press_valid_ = e.s_.fused_pressure;
+      e.press_valid_ = e.s_.fused_passes;
     }
     ForcePass<Kernel, V, D, Extras, Route> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.press_.data(), e.sps_.data(),
                               e.nu_.data(), e.ace_drho_.data(), e.visc_dt_.data(), e.nu_.data(),
@@ -1064,12 +1091,12 @@ class Engine final : public EngineBase {
   typename Exec::HostRead host_read_;
   Buffer<Exec, Real4> spec_vel_rho_, spec_viscous_vel_;  // the walls' values before a queued pass
   bool force_queued_ = false;
-  // press_ holds the EOS pressure of every particle's density (SolverSetup::fused_pressure):
+  // press_ holds the EOS pressure of every particle's density (SolverSetup::fused_passes):
   // set by PressurePass, kept by every kernel given fused_press(), cleared by whatever writes
   // densities without their pressures (a sort, an upload, Verlet's update, a restore of the
   // walls' values).
   bool press_valid_ = false;
-  real* fused_press() { return s_.fused_pressure ? press_.data() : nullptr; }
+  real* fused_press() { return s_.fused_passes ? press_.data() : nullptr; }
   double last_drift_ = 0, last_reach_ = 0;  // list_serves_next_step's last measure, m
   std::int64_t overlapped_steps_ = 0, overlap_misses_ = 0;
   bool shift_pass_ = true;  // the next force pass writes shift_ (Verlet: every pass)

@@ -100,11 +100,14 @@ struct SolverSetup {
   // list queues the next step's first force pass before it waits for its own limits
   // (Engine::step). Bit for bit the same.
   bool step_overlap = false;
-  // The EOS pressure written by the kernels that write the density (the Symplectic predictor
-  // and corrector, the mDBC and ghost passes), so a force pass after them needs no
-  // PressurePass of its own (Engine::press_valid_). Bit for bit the same; false runs the
-  // PressurePass before every force pass (tests compare the two). Not a scene key.
-  bool fused_pressure = true;
+  // Passes folded into the kernels before them, bit for bit the same (tests compare true and
+  // false; not a scene key):
+  // - the EOS pressure written by the kernels that write the density (the Symplectic predictor
+  //   and corrector, the mDBC and ghost passes), so a force pass after them needs no
+  //   PressurePass of its own (Engine::press_valid_);
+  // - the neighbour list's drift maxima (DriftTerms) taken in the Symplectic corrector's
+  //   kernel where no wall-contact clamp moves particles after it.
+  bool fused_passes = true;
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
   // add_compensated); false: plain float32 additions.

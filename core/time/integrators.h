@@ -173,7 +173,7 @@ struct SymplecticPredictor {
   // others integrate continuity as DBC walls).
   bool keep_boundary = false;
   const Real4* keep_nodes = nullptr;
-  // The pressure of every density written (SolverSetup::fused_pressure), or null.
+  // The pressure of every density written (SolverSetup::fused_passes), or null.
   real* press = nullptr;
   TaitEos eos{};
 
@@ -219,7 +219,7 @@ struct SymplecticCorrector {
   const Real4* shift = nullptr;  // grad C and div r at n + 1/2 (core/physics/shifting.h), or null
   ShiftParams shifting{};
   Real4* carry = nullptr;        // position rounding remainders (add_compensated), or null: plain
-  real* press = nullptr;         // the pressure of the density written (SolverSetup::fused_pressure), or null
+  real* press = nullptr;         // the pressure of the density written (SolverSetup::fused_passes), or null
   TaitEos eos{};
 
   BREACH_HD void operator()(int i) const {

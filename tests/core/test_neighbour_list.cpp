@@ -286,19 +286,24 @@ TEST(StepOverlap, RunsAreBitwiseTheStepWithoutOverlap) {
   }
 }
 
-// SolverSetup::fused_pressure: the kernels that write densities (the Symplectic predictor and
+// SolverSetup::fused_passes: the kernels that write densities (the Symplectic predictor and
 // corrector, the mDBC and ghost passes) write their EOS pressures too, so a force pass runs
-// PressurePass only after a sort, a Verlet step or a restore. The pressures are the same
-// numbers, so whole runs agree bit for bit with a PressurePass before every force pass:
-// water behind DBC walls (with the step overlap), the Carbopol gate behind mDBC walls (also
-// with the corrector reusing the predictor's wall values), water behind ghost walls, and
-// Verlet; with snapshots on the fused run (the module's pass again) and a checkpoint restored.
-TEST(FusedPressure, RunsAreBitwiseAPressurePassPerForcePass) {
+// PressurePass only after a sort, a Verlet step or a restore; and without a wall-contact clamp
+// the corrector's kernel takes the list's drift maxima. The pressures and maxima are the same
+// numbers, so whole runs agree bit for bit with the separate passes, and rebuild their lists
+// at the same steps: water behind DBC walls (with the step overlap), the Carbopol gate behind
+// mDBC walls (also with the corrector reusing the predictor's wall values, and without the
+// clamp), water behind ghost walls, and Verlet; with snapshots on the fused run (the module's
+// pass again) and a checkpoint restored.
+TEST(FusedPasses, RunsAreBitwiseTheSeparatePasses) {
   const std::vector<std::pair<const char*, std::vector<std::string>>> cases = {
       {"gate2d_water.toml", {"physics.integrator=symplectic", "run.step_overlap=on"}},
+      // A thin skin: the drift check, not the list's age, decides most rebuilds.
+      {"dambreak2d_koshizuka.toml", {"run.dp=0.04", "physics.integrator=symplectic", "run.neighbour_list_skin=0.02"}},
       {"gate2d_carbopol.toml", {"physics.boundary=mdbc", "physics.integrator=symplectic"}},
       {"gate2d_carbopol.toml",
        {"physics.boundary=mdbc", "physics.integrator=symplectic", "physics.boundary_update=predictor"}},
+      {"gate2d_carbopol.toml", {"physics.boundary=mdbc", "physics.integrator=symplectic", "physics.wall_contact=none"}},
       {"gate2d_water.toml", {"physics.boundary=ghost", "physics.integrator=symplectic"}},
       {"gate2d_water.toml", {"physics.boundary=mdbc", "physics.integrator=verlet"}}};
   for (const auto& [file, extra] : cases) {
@@ -307,21 +312,24 @@ TEST(FusedPressure, RunsAreBitwiseAPressurePassPerForcePass) {
     const Scene scene = read_scene(testing::case_path(file), sets);
     const ParticleSet ps = build_particles(scene);
     SolverSetup fused = make_setup(scene, ps), plain = fused;
-    ASSERT_TRUE(fused.fused_pressure);
-    plain.fused_pressure = false;
+    ASSERT_TRUE(fused.fused_passes);
+    plain.fused_passes = false;
     auto a = make_engine("cpu", fused, ps), b = make_engine("cpu", plain, ps);
     std::string what = file;
     for (const auto& x : extra) what += " " + x;
-    for (int k = 0; k < 200; ++k) {
+    for (int k = 0; k < 400; ++k) {
       a->step();
       b->step();
       if (k % 25 == 7) (void)a->snapshot();
-      if (k == 120) {  // both: a restore sorts, and the sort order decides the sums' order
+      if (k == 240) {  // both: a restore sorts, and the sort order decides the sums' order
         a->restore_state(a->save_state());
         b->restore_state(b->save_state());
       }
     }
     EXPECT_GT(a->list_builds(), 1) << what;
+    EXPECT_LT(a->list_builds(), 380) << what;
+    EXPECT_EQ(a->list_builds(), b->list_builds()) << what;
+    std::printf("%s: %lld list builds in 400 steps\n", what.c_str(), static_cast<long long>(a->list_builds()));
     testing::expect_same_state(*a, *b, what, 1e-3);
   }
 }

@@ -237,35 +237,36 @@ INSTANTIATE_TEST_SUITE_P(
                       SceneCase{"gate3d_water.toml", {"physics.boundary=ghost", "physics.viscosity=laminar"}},
                       SceneCase{"gate3d_carbopol.toml", {"physics.boundary=mdbc"}}));
 
-// SolverSetup::fused_pressure on the device: the pressures written by the kernels that write
-// the densities are PressurePass's numbers, so whole runs agree bit for bit with a
-// PressurePass before every force pass (FusedPressure.* on the CPU).
-class CudaFusedPressure : public ::testing::TestWithParam<SceneCase> {
+// SolverSetup::fused_passes on the device: the pressures written by the kernels that write
+// the densities are PressurePass's numbers, and the corrector's drift maxima DriftTerms', so
+// whole runs agree bit for bit with the separate passes (FusedPasses.* on the CPU).
+class CudaFusedPasses : public ::testing::TestWithParam<SceneCase> {
  protected:
   void SetUp() override {
     if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
   }
 };
 
-TEST_P(CudaFusedPressure, RunsAreBitwiseAPressurePassPerForcePass) {
+TEST_P(CudaFusedPasses, RunsAreBitwiseTheSeparatePasses) {
   std::vector<std::string> sets = {"run.dp=0.02", "output.snapshot_interval=0"};
   for (const auto& s : GetParam().sets) sets.push_back(s);
   const Scene scene = read_scene(testing::case_path(GetParam().scene), sets);
   const ParticleSet ps = build_particles(scene);
   SolverSetup fused = make_setup(scene, ps), plain = fused;
-  ASSERT_TRUE(fused.fused_pressure);
-  plain.fused_pressure = false;
+  ASSERT_TRUE(fused.fused_passes);
+  plain.fused_passes = false;
   auto a = make_engine("cuda", fused, ps), b = make_engine("cuda", plain, ps);
   for (int k = 0; k < 200; ++k) {
     a->step();
     b->step();
     if (k % 25 == 7) (void)a->snapshot();
   }
+  EXPECT_EQ(a->list_builds(), b->list_builds());
   testing::expect_same_state(*a, *b, GetParam().scene, 1e-3);
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Scenes, CudaFusedPressure,
+    Scenes, CudaFusedPasses,
     ::testing::Values(SceneCase{"gate3d_water.toml", {}},
                       SceneCase{"gate3d_water.toml", {"physics.boundary=ghost", "physics.viscosity=laminar"}},
                       SceneCase{"gate3d_water.toml", {"physics.boundary=mdbc", "physics.integrator=verlet"}},
