@@ -49,6 +49,38 @@ BREACH_HD Vec3& operator-=(Vec3& a, Vec3 b) {
 BREACH_HD real dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 BREACH_HD real norm2(Vec3 a) { return dot(a, a); }
 
+// Arithmetic whose rounding does not depend on the kernel it is inlined into. nvcc contracts
+// a multiply and an add into one FMA where it can see both, and what it can see depends on
+// the code around (after inlining, a branch's tail may be duplicated into each arm): the same
+// expression then rounds once in one kernel and twice in another. A value that one kernel
+// computes and another must reproduce bit for bit (SolverSetup::fused_passes) uses these: on
+// the GPU each operation is rounded as written (__fmul_rn and __fadd_rn are never contracted);
+// the CPU build has no contraction (no FMA in its target).
+BREACH_HD real mul_rn(real a, real b) {
+#if defined(__CUDA_ARCH__)
+  return __fmul_rn(a, b);
+#else
+  return a * b;
+#endif
+}
+BREACH_HD real add_rn(real a, real b) {
+#if defined(__CUDA_ARCH__)
+  return __fadd_rn(a, b);
+#else
+  return a + b;
+#endif
+}
+// a * b + c: one FMA on the GPU (as nvcc writes it), a multiply and an add on the CPU.
+BREACH_HD real fma_rn(real a, real b, real c) {
+#if defined(__CUDA_ARCH__)
+  return __fmaf_rn(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
+// |a|^2 as (x^2 + y^2) + z^2, with the GPU's two FMAs, in every kernel.
+BREACH_HD real norm2_rn(Vec3 a) { return fma_rn(a.z, a.z, fma_rn(a.y, a.y, mul_rn(a.x, a.x))); }
+
 BREACH_HD real rmax(real a, real b) { return a > b ? a : b; }
 BREACH_HD real rmin(real a, real b) { return a < b ? a : b; }
 

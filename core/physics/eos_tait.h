@@ -22,13 +22,20 @@ struct TaitEos {
   static TaitEos make(double rho0, double c0, double gamma, double p_back = 0) {
     return TaitEos{real(rho0), real(c0 * c0 * rho0 / gamma), real(gamma), real(1.0 / rho0), real(c0), real(p_back)};
   }
+  // Rounded as written in every kernel (mul_rn, core/exec/hd.h): the kernels that write a
+  // density store its pressure (store), and a force pass after them must read what PressurePass
+  // would have computed. With plain operators nvcc fused x^7 - 1 into one FMA in the Symplectic
+  // corrector's kernel and not in PressurePass's (H200, session 28, CudaFusedPasses).
   BREACH_HD real pressure(real rho) const {
-    const real x = rho * inv_rho0;
+    const real x = mul_rn(rho, inv_rho0);
+    real xg;
     if (gamma == real(7)) {  // the common case, without a pow()
-      const real x2 = x * x, x4 = x2 * x2;
-      return b * (x4 * x2 * x - real(1)) + p_back;
+      const real x2 = mul_rn(x, x), x4 = mul_rn(x2, x2);
+      xg = mul_rn(mul_rn(x4, x2), x);
+    } else {
+      xg = powf(x, gamma);
     }
-    return b * (powf(x, gamma) - real(1)) + p_back;
+    return fma_rn(b, add_rn(xg, real(-1)), p_back);
   }
   // Inverse: the density at which the EOS gives pressure p (p > p_b - B).
   BREACH_HD real density(real p) const { return rho0 * powf(real(1) + (p - p_back) / b, real(1) / gamma); }

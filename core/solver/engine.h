@@ -96,7 +96,8 @@ struct TermsUpdateTerms {
 // (neighbour_list.h, its drift check), in one reduction after a step: the largest
 // |x - x_build|^2 (minimum image on periodic axes; 3e38 for a particle whose code changed
 // since, one that left the domain) and the largest |v|^2 of fluid particles, whose next
-// predictor moves them by dt/2 v.
+// predictor moves them by dt/2 v. Rounded as written (norm2_rn, core/exec/hd.h): the
+// Symplectic corrector's kernel takes the same maxima (SolverSetup::fused_passes).
 struct DriftTerms {
   static constexpr int K = 2;
   GridView g;
@@ -107,10 +108,10 @@ struct DriftTerms {
     const Real4 p = pos[i], b = pos_build[i];
     Vec3 d = make_vec3(p.x - b.x, p.y - b.y, p.z - b.z);
     if (g.periodic_x | g.periodic_y | g.periodic_z) d = wrap_separation(g, d);
-    const real d2 = norm2(d);
+    const real d2 = norm2_rn(d);
     out[0] = code_of(p) != code_of(b) ? real(3.0e38) : (d2 == d2 ? d2 : real(3.0e38));
     const Real4 v = vel_rho[i];
-    out[1] = is_fluid(code_of(p)) ? v.x * v.x + v.y * v.y + v.z * v.z : real(0);
+    out[1] = is_fluid(code_of(p)) ? norm2_rn(xyz(v)) : real(0);
   }
 };
 
