@@ -126,7 +126,7 @@ struct GhostPass {
   bool inviscid_wall_velocity = false;  // physics.ghost_inviscid_velocity = "wall" (see the header)
   NeighbourListView nl{};  // node lists (neighbour_list.h), or empty: the cell grid around the node
   const std::uint32_t* node_fluid = nullptr;  // passes::NodeSeesFluid's flags, or null
-  real* press = nullptr;  // the pressure of each density written (SolverSetup::fused_pressure), or null
+  real* press = nullptr;  // the pressure of each density written (SolverSetup::fused_passes), or null
 
   // ln: this thread's share of the node's walk (Lanes, core/exec/hd.h); lane 0 writes.
   BREACH_HD void operator()(int i, Lanes ln = {}) const {

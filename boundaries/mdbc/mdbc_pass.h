@@ -77,7 +77,7 @@ struct MdbcPass {
   real condition_max = kCorrectedConditionMax;  // the corrected values' condition-number bound (small_solve.h)
   NeighbourListView nl{};  // node lists (neighbour_list.h), or empty: the cell grid around the node
   const std::uint32_t* node_fluid = nullptr;  // passes::NodeSeesFluid's flags, or null
-  // The pressure of each density written (SolverSetup::fused_pressure), or null.
+  // The pressure of each density written (SolverSetup::fused_passes), or null.
   real* press = nullptr;
   TaitEos eos{};
 
