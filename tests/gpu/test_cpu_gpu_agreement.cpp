@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "core/scene/geometry.h"
@@ -203,29 +204,44 @@ void PrintTo(const SceneCase& c, std::ostream* os) {
   for (const auto& x : c.sets) *os << " " << x;
 }
 
-// run.step_overlap on the device: the next step's first force pass queued before the step's
-// read of its limits (Engine::step) changes no bit of the run (StepOverlap.* on the CPU).
-class CudaStepOverlap : public ::testing::TestWithParam<SceneCase> {
+// Two CUDA engines of one scene (run.dp = 0.02 m plus the case's overrides) whose setups differ
+// as `edit` makes the second one; 200 steps each, `between(k)` after step k of the first.
+struct EnginePair {
+  std::unique_ptr<EngineBase> a, b;
+};
+template <class Edit, class Between>
+EnginePair run_pair(const SceneCase& c, Edit edit, Between between) {
+  std::vector<std::string> sets = {"run.dp=0.02", "output.snapshot_interval=0"};
+  for (const auto& s : c.sets) sets.push_back(s);
+  const Scene scene = read_scene(testing::case_path(c.scene), sets);
+  const ParticleSet ps = build_particles(scene);
+  const SolverSetup first = make_setup(scene, ps);
+  SolverSetup second = first;
+  edit(second);
+  EnginePair p{make_engine("cuda", first, ps), make_engine("cuda", second, ps)};
+  for (int k = 0; k < 200; ++k) {
+    p.a->step();
+    p.b->step();
+    between(k, *p.a);
+  }
+  return p;
+}
+
+class CudaScene : public ::testing::TestWithParam<SceneCase> {
  protected:
   void SetUp() override {
     if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
   }
 };
 
+// run.step_overlap on the device: the next step's first force pass queued before the step's
+// read of its limits (Engine::step) changes no bit of the run (StepOverlap.* on the CPU).
+class CudaStepOverlap : public CudaScene {};
+
 TEST_P(CudaStepOverlap, RunsAreBitwiseTheStepWithoutOverlap) {
-  std::vector<std::string> sets = {"run.dp=0.02", "output.snapshot_interval=0"};
-  for (const auto& s : GetParam().sets) sets.push_back(s);
-  const Scene scene = read_scene(testing::case_path(GetParam().scene), sets);
-  const ParticleSet ps = build_particles(scene);
-  SolverSetup off = make_setup(scene, ps), on = off;
-  off.step_overlap = false;
-  on.step_overlap = true;
-  auto a = make_engine("cuda", on, ps), b = make_engine("cuda", off, ps);
-  for (int k = 0; k < 200; ++k) {
-    a->step();
-    b->step();
-  }
+  auto [a, b] = run_pair(GetParam(), [](SolverSetup& s) { s.step_overlap = false; }, [](int, EngineBase&) {});
   EXPECT_GT(a->overlapped_steps(), 50);
+  EXPECT_EQ(b->overlapped_steps(), 0);
   std::printf("%lld of 200 steps overlapped, %lld redone\n", static_cast<long long>(a->overlapped_steps()),
               static_cast<long long>(a->overlap_misses()));
   testing::expect_same_state(*a, *b, GetParam().scene, 1e-3);
@@ -233,34 +249,19 @@ TEST_P(CudaStepOverlap, RunsAreBitwiseTheStepWithoutOverlap) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, CudaStepOverlap,
-    ::testing::Values(SceneCase{"gate3d_water.toml", {}},
-                      SceneCase{"gate3d_water.toml", {"physics.boundary=ghost", "physics.viscosity=laminar"}},
-                      SceneCase{"gate3d_carbopol.toml", {"physics.boundary=mdbc"}}));
+    ::testing::Values(SceneCase{"gate3d_water.toml", {"run.step_overlap=on"}},
+                      SceneCase{"gate3d_water.toml", {"physics.boundary=ghost", "physics.viscosity=laminar", "run.step_overlap=on"}},
+                      SceneCase{"gate3d_carbopol.toml", {"physics.boundary=mdbc", "run.step_overlap=on"}}));
 
 // SolverSetup::fused_passes on the device: the pressures written by the kernels that write
 // the densities are PressurePass's numbers, and the corrector's drift maxima DriftTerms', so
-// whole runs agree bit for bit with the separate passes (FusedPasses.* on the CPU).
-class CudaFusedPasses : public ::testing::TestWithParam<SceneCase> {
- protected:
-  void SetUp() override {
-    if (!cuda_available()) GTEST_SKIP() << "no CUDA device";
-  }
-};
+// whole runs agree bit for bit with the separate passes (FusedPasses.* on the CPU), with
+// snapshots (the module's pass again) in the fused run.
+class CudaFusedPasses : public CudaScene {};
 
 TEST_P(CudaFusedPasses, RunsAreBitwiseTheSeparatePasses) {
-  std::vector<std::string> sets = {"run.dp=0.02", "output.snapshot_interval=0"};
-  for (const auto& s : GetParam().sets) sets.push_back(s);
-  const Scene scene = read_scene(testing::case_path(GetParam().scene), sets);
-  const ParticleSet ps = build_particles(scene);
-  SolverSetup fused = make_setup(scene, ps), plain = fused;
-  ASSERT_TRUE(fused.fused_passes);
-  plain.fused_passes = false;
-  auto a = make_engine("cuda", fused, ps), b = make_engine("cuda", plain, ps);
-  for (int k = 0; k < 200; ++k) {
-    a->step();
-    b->step();
-    if (k % 25 == 7) (void)a->snapshot();
-  }
+  auto [a, b] = run_pair(GetParam(), [](SolverSetup& s) { s.fused_passes = false; },
+                         [](int k, EngineBase& e) { if (k % 25 == 7) (void)e.snapshot(); });
   EXPECT_EQ(a->list_builds(), b->list_builds());
   testing::expect_same_state(*a, *b, GetParam().scene, 1e-3);
 }
