@@ -67,12 +67,14 @@ BREACH_HD void add_compensated(real& x, real d, real& carry) {
   x = t;
 }
 
-// p += d, compensated when carry is not null (the particle's remainder; xyz).
-BREACH_HD void add_position(Real4& p, Vec3 d, Real4* carry) {
-  if (carry) {
-    add_compensated(p.x, d.x, carry->x);
-    add_compensated(p.y, d.y, carry->y);
-    add_compensated(p.z, d.z, carry->z);
+// p += d, compensated with the particle's remainder `carry` (xyz) when `compensated`. The
+// remainder is a reference, not a pointer that may be null: a pointer chosen between a local
+// and null kept the updates' remainder in local memory on the GPU (ld.local in their PTX).
+BREACH_HD void add_position(Real4& p, Vec3 d, bool compensated, Real4& carry) {
+  if (compensated) {
+    add_compensated(p.x, d.x, carry.x);
+    add_compensated(p.y, d.y, carry.y);
+    add_compensated(p.z, d.z, carry.z);
   } else {
     p.x += d.x;
     p.y += d.y;
@@ -81,10 +83,10 @@ BREACH_HD void add_position(Real4& p, Vec3 d, Real4* carry) {
 }
 
 // Moves body particles by their body's displacement, sets their velocity.
-BREACH_HD void move_boundary(const StepCoefficients& c, code_t code, Real4& p, Real4& v, Real4* carry = nullptr) {
+BREACH_HD void move_boundary(const StepCoefficients& c, code_t code, Real4& p, Real4& v, bool compensated, Real4& carry) {
   if (is_body(code)) {
     const int b = code - kBodyBase;
-    add_position(p, c.bodies.delta[b], carry);
+    add_position(p, c.bodies.delta[b], compensated, carry);
     v.x = c.bodies.velocity[b].x;
     v.y = c.bodies.velocity[b].y;
     v.z = c.bodies.velocity[b].z;
@@ -112,7 +114,6 @@ struct VerletUpdate {
     const code_t code = code_of(p);
     if (code == kOut) return;
     Real4 rem = carry ? carry[i] : Real4{0, 0, 0, 0};
-    Real4* cr = carry ? &rem : nullptr;
     const Real4 v = vel_rho[i];
     const Real4 vp = vel_rho_prev[i];
     const Real4 a = ace_drho[i];
@@ -129,12 +130,12 @@ struct VerletUpdate {
       const real half_dt2 = real(0.5) * dt * dt;
       Vec3 d{dt * v.x + half_dt2 * f.x, dt * v.y + half_dt2 * f.y, dt * v.z + half_dt2 * f.z};
       if (shift) d = d + shift_displacement(shifting, shift[i], xyz(v), dt);
-      add_position(p, d, cr);
+      add_position(p, d, carry != nullptr, rem);
       apply_domain(c.domain, p, out);
     } else {
       const real rho = euler ? v.w + dt * a.w : vp.w + real(2) * dt * a.w;
       out = Real4{0, 0, 0, rmax(rho, c.rho0)};
-      move_boundary(c, code, p, out, cr);
+      move_boundary(c, code, p, out, carry != nullptr, rem);
       if (is_body(code)) apply_domain(c.domain, p, out);  // fixed walls never move
     }
     // The Robert-Asselin filter (Robert 1966, Asselin 1972) on a leapfrog step: the level n
@@ -227,7 +228,6 @@ struct SymplecticCorrector {
     const code_t code = code_of(p);
     if (code == kOut) return;
     Real4 rem = carry ? carry[i] : Real4{0, 0, 0, 0};
-    Real4* cr = carry ? &rem : nullptr;
     const Real4 v0 = vel_rho0[i];
     const Real4 a = ace_drho[i];
     const real rho_half = vel_rho[i].w;
@@ -241,11 +241,11 @@ struct SymplecticCorrector {
       Vec3 d{real(0.5) * dt * (v0.x + out.x), real(0.5) * dt * (v0.y + out.y), real(0.5) * dt * (v0.z + out.z)};
       // shifting with the velocity at n + 1/2, where grad C was taken
       if (shift) d = d + shift_displacement(shifting, shift[i], xyz(vel_rho[i]), dt);
-      add_position(p, d, cr);
+      add_position(p, d, carry != nullptr, rem);
       apply_domain(c.domain, p, out);
     } else {
       out = Real4{0, 0, 0, rmax(rho, c.rho0)};
-      move_boundary(c, code, p, out, cr);
+      move_boundary(c, code, p, out, carry != nullptr, rem);
       if (is_body(code)) apply_domain(c.domain, p, out);  // fixed walls never move
     }
     pos[i] = p;
