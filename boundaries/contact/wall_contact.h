@@ -24,16 +24,33 @@
 // s_min (physics.wall_contact_distance, default 0.25 dp) is half the distance at which
 // fluid rests on a wall (0.5 dp, the lattice's half-spacing): in flows the pressure holds
 // off the wall (tanks at rest, channels, slumps) the constraint never acts, which
-// summary.json's wall_contacts count shows for any run. What it costs: the pass visits
-// every fluid particle's boundary neighbours once per step (through the neighbour list when
-// there is one: the same neighbours, and the tie rule makes the choice independent of order).
+// summary.json's wall_contacts count shows for any run.
 //
-// The same pass serves every module that has ghost offsets (BoundaryModule::wall_contact);
+// Where it runs, and what it costs:
+//  * Symplectic (the default): the search for the nearest surface point is part of the
+//    second force pass (InteractionParams::contact_wall, core/physics/interaction.h), which
+//    walks every fluid particle's boundary neighbours anyway, at x^(n+1/2); the constraint is
+//    applied at x^(n+1) by the corrector's kernel (SymplecticCorrector::contact,
+//    core/time/integrators.h), against that wall particle's surface point moved with its body
+//    to n+1. The step then needs no pass of its own for the clamp, and the list's drift
+//    maxima, taken in the same kernel after the clamp, need none either. What it costs: one
+//    more 16-byte load per boundary neighbour in that force pass, and 4 bytes per particle.
+//    Session 29 moved it there from a pass after the corrector (18 us of a 0.281 ms step at
+//    107 k, H100; tests/benchmarks/README.md). The wall is chosen half a step earlier than
+//    before: on a flat wall every surface point gives the same plane, so only a particle at a
+//    corner or an edge may pick the other face; the stability cases' figures were the same to
+//    their printed digits (coarse gate: lowest fluid z 0.0017 m both ways).
+//  * Verlet: WallContactPass below, after the position update: it visits every fluid
+//    particle's boundary neighbours once per step (through the neighbour list when there is
+//    one: the same neighbours, and the tie rule makes the choice independent of order).
+//
+// The same code serves every module that has ghost offsets (BoundaryModule::wall_contact);
 // DBC has its own repulsion and no offsets.
 #pragma once
 
 #include <cstdint>
 
+#include "boundaries/contact/clamp.h"
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
 #include "core/neighbours/neighbour_list.h"
@@ -48,6 +65,13 @@
 
 namespace breach {
 
+// The wall's velocity over the step for boundary code `wall` (0 for fixed walls).
+BREACH_HD Vec3 wall_velocity(const BodyKinematics& bodies, code_t wall) {
+  return is_body(wall) ? bodies.velocity[wall - kBodyBase] : Vec3{0, 0, 0};
+}
+
+// The clamp as a pass of its own, after Verlet's position update (the Symplectic step does it
+// in its corrector: SymplecticCorrector::contact).
 struct WallContactPass {
   GridView grid;
   NeighbourListView nl;     // the step's neighbour list (its boundary candidates), or empty
@@ -60,60 +84,28 @@ struct WallContactPass {
   Real4* vel_rho_prev;      // Verlet's level n (its approach velocity goes too); may be null
   std::int32_t* count;      // per slot; only the sum is meaningful (slots are not sorted)
 
-  // ln: this thread's share of the walk (Lanes, core/exec/hd.h). The lane that found the
-  // nearest surface point applies the constraint. Equal distances are common (a fluid
-  // particle on the bisector of a corner, lattice walls), and the wall they pick decides the
-  // push, so ties go to the lowest boundary index j, whatever the lanes: on a non-periodic
-  // grid that is the first one a whole walk meets (sorted cells, visited in key order).
+  // ln: this thread's share of the walk (Lanes, core/exec/hd.h); the group's first lane
+  // applies the constraint.
   BREACH_HD void operator()(int i, Lanes ln = {}) const {
     Real4 p = pos[i];
     if (!is_fluid(code_of(p))) return;
+    NearestSurface near;
     const Vec3 x = xyz(p);
-    real best = real(3.0e38);
-    Vec3 xs{0, 0, 0}, n{0, 0, 0};
-    int wall = -1, best_j = 0x7fffffff;
     auto load = [&](int j) { return ghost[j]; };
-    for_each_neighbour_loading<BREACH_CONTACT_WALK_PAIRS>(grid, nl, i, NeighbourPart::boundary, pos, x, load, [&](int j, Vec3, real, const Real4& pj, const Real4& g) {
-      const real gl2 = g.x * g.x + g.y * g.y + g.z * g.z;
-      if (gl2 == real(0)) return;
-      const Vec3 s{pj.x + real(0.5) * g.x, pj.y + real(0.5) * g.y, pj.z + real(0.5) * g.z};
-      const real d2 = norm2(x - s);
-      if (d2 < best || (d2 == best && j < best_j)) {
-        best = d2;
-        best_j = j;
-        xs = s;
-        const real inv = real(1) / sqrtf(gl2);
-        n = Vec3{g.x * inv, g.y * inv, g.z * inv};
-        wall = code_of(pj);
-      }
-    }, ln);
-    if (ln.count > 1) {  // every lane of the group takes part in both exchanges
-      const real nearest = lane_min(best, ln);
-      const int first_j = lane_min(wall >= 0 && best == nearest ? best_j : 0x7fffffff, ln);
-      if (wall < 0 || best != nearest || best_j != first_j) return;
-    }
-    if (wall < 0) return;
-    const real s = dot(x - xs, n);
-    if (s >= s_min || s < -depth_max) return;
-    const real push = s_min - s;
-    p.x += push * n.x;
-    p.y += push * n.y;
-    p.z += push * n.z;
+    for_each_neighbour_loading<BREACH_CONTACT_WALK_PAIRS>(grid, nl, i, NeighbourPart::boundary, pos, x, load,
+        [&](int j, Vec3, real, const Real4& pj, const Real4& g) { near.add(j, x, pj, g); }, ln);
+    near.reduce(ln);
+    if (ln.lane != 0 || !near.found()) return;
+    const Real4 pw = pos[near.j];
+    Real4 v = vel_rho[i];
+    Real4 vp = vel_rho_prev ? vel_rho_prev[i] : Real4{};
+    if (!clamp_to_wall(p, v, vel_rho_prev ? &vp : nullptr, pw, ghost[near.j], wall_velocity(bodies, code_of(pw)), s_min,
+                       depth_max))
+      return;
     pos[i] = p;
-    Vec3 vw{0, 0, 0};
-    if (is_body(wall)) vw = bodies.velocity[wall - kBodyBase];
-    remove_approach(vel_rho[i], vw, n);
-    if (vel_rho_prev) remove_approach(vel_rho_prev[i], vw, n);
+    vel_rho[i] = v;
+    if (vel_rho_prev) vel_rho_prev[i] = vp;
     count[i] += 1;
-  }
-
-  // v -= ((v - v_wall) . n) n when that is negative (towards the wall); density untouched.
-  BREACH_HD static void remove_approach(Real4& v, Vec3 v_wall, Vec3 n) {
-    const real u = dot(xyz(v) - v_wall, n);
-    if (u >= 0) return;
-    v.x -= u * n.x;
-    v.y -= u * n.y;
-    v.z -= u * n.z;
   }
 };
 

@@ -29,6 +29,7 @@
 #include <cstdint>
 
 #include "boundaries/boundary_module.h"
+#include "boundaries/contact/clamp.h"
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
 #include "core/neighbours/neighbour_list.h"
@@ -81,6 +82,13 @@ struct InteractionParams {
   // The ghost offsets when the module's rule is continuity_only_without_node (mDBC), else null:
   // a boundary particle with a node skips its neighbour walk here.
   const Real4* boundary_node = nullptr;
+  // The wall-contact clamp's search (boundaries/contact/wall_contact.h), in the Symplectic
+  // corrector's force pass only: each fluid particle's walk over its boundary neighbours also
+  // finds the nearest wall surface point (NearestSurface) and writes that wall particle's
+  // index to contact_wall (-1: none), for SymplecticCorrector to clamp against; the ghost
+  // offsets are contact_ghost. Null: no search.
+  const Real4* contact_ghost = nullptr;
+  std::int32_t* contact_wall = nullptr;
 };
 
 // Whether boundary particle i walks its neighbours in the fused pass: only to integrate
@@ -209,6 +217,12 @@ struct ForcePayload {
   Real4 v;       // velocity, density
   real p;        // pressure (PressurePass)
   real nu = 0;   // NonNewtonianRoute::sph_morris only: the kinematic viscosity (StrainRatePass)
+};
+// A boundary neighbour's payload when the pass also looks for the clamp's wall
+// (InteractionParams::contact_wall): its ghost offset besides.
+struct ContactPayload {
+  ForcePayload force;
+  Real4 ghost;
 };
 
 // The non-Newtonian force pass's route, fixed at compile time or read from the parameters:
@@ -429,7 +443,20 @@ struct ForcePass {
       else return ForcePayload{vel_rho[j], press[j]};
     };
     for_each_neighbour_loading<(Visc == ViscosityKind::artificial ? BREACH_FORCE_WALK_PAIRS : 2)>(p.grid, p.nl, i, NeighbourPart::fluid, pos, xi, load, pair, ln);
-    if (fluid_i) for_each_neighbour_loading(p.grid, p.nl, i, NeighbourPart::boundary, pos, xi, load, pair, ln);
+    NearestSurface near;  // the clamp's wall (p.contact_wall), found on the same walk
+    if (fluid_i) {
+      if (p.contact_wall) {
+        auto load_contact = [&](int j) { return ContactPayload{load(j), p.contact_ghost[j]}; };
+        for_each_neighbour_loading(p.grid, p.nl, i, NeighbourPart::boundary, pos, xi, load_contact,
+                                   [&](int j, Vec3 r, real r2, const Real4& pj4, const ContactPayload& q) {
+                                     pair(j, r, r2, pj4, q.force);
+                                     near.add(j, xi, pj4, q.ghost);
+                                   }, ln);
+        near.reduce(ln);
+      } else {
+        for_each_neighbour_loading(p.grid, p.nl, i, NeighbourPart::boundary, pos, xi, load, pair, ln);
+      }
+    }
     if (ln.count > 1) {  // the lanes' partial sums (same arithmetic, another summation order)
       acc = lane_sum(acc, ln);
       drho = lane_sum(drho, ln);
@@ -465,6 +492,7 @@ struct ForcePass {
     }
     ace_drho[i] = Real4{acc.x, acc.y, acc.z, drho};
     visc_dt[i] = visc_max;
+    if (p.contact_wall && fluid_i) p.contact_wall[i] = near.found() ? near.j : -1;
     if (Extras && p.shift && fluid_i) p.shift[i] = shift_off ? shift_blocked() : Real4{grad_c.x, grad_c.y, grad_c.z, div_r};
     if (Extras && p.force_code != code_t(-2)) body_force[i] = Real4{acc_body.x, acc_body.y, acc_body.z, 0};
     if constexpr (Visc == ViscosityKind::non_newtonian)

@@ -280,6 +280,10 @@ class Engine final : public EngineBase {
     if (s_.wall_contact_distance > 0) {
       contact_count_.resize(n_);
       Exec::fill_bytes(contact_count_.data(), 0, contact_count_.bytes());
+      // Symplectic: the wall each fluid particle clamps against, found by the corrector's force
+      // pass (InteractionParams::contact_wall) and read by the corrector in the same step, so
+      // never sorted or saved.
+      if (s_.integrator == IntegratorKind::symplectic) contact_wall_.resize(n_);
     }
     select_force();
     sort_particles();
@@ -306,7 +310,7 @@ class Engine final : public EngineBase {
                     nl_index_.bytes() + nl_count_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
-                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes() +
+                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + contact_wall_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes() +
                     node_index_.bytes() + node_count_.bytes() + spec_vel_rho_.bytes() + spec_viscous_vel_.bytes();
     return n_ ? b / n_ : 0;
   }
@@ -369,6 +373,13 @@ class Engine final : public EngineBase {
                               shift_out(), shift_params(), carry()};
       cor.press = fused_press();
       cor.eos = eos_();
+      if (contact_wall_.size()) {  // the clamp, against the walls the corrector's force pass found
+        cor.contact_wall = contact_wall_.data();
+        cor.contact_ghost = ghost_.data();
+        cor.contact_s_min = real(s_.wall_contact_distance);
+        cor.contact_depth_max = real(s_.dp);
+        cor.contact_count = contact_count_.data();
+      }
       if (drift_in_corrector()) {  // the drift maxima land in kDriftSlot, right after the corrector's
         static_assert(kDriftSlot == 2 * passes::DtTerms::K);
         using CorrectorAndDrift = passes::TermsUpdateTerms<passes::DtTerms, SymplecticCorrector, passes::DriftTerms>;
@@ -377,7 +388,6 @@ class Engine final : public EngineBase {
       } else {
         Exec::template max_reduce<CorrectorAndTerms::K>(n_, CorrectorAndTerms{dt_terms_of(), cor},
                                                         limits_.data() + passes::DtTerms::K);
-        wall_contact(c);
         drift_terms();
       }
       host_read_.start(m, limits_.data(), sizeof(m));  // the step's one device-to-host read
@@ -638,9 +648,10 @@ class Engine final : public EngineBase {
     return true;
   }
   // Whether the Symplectic corrector's kernel takes the drift maxima (SolverSetup::fused_passes):
-  // a list kept over steps, and no wall-contact clamp to move particles after the corrector.
+  // a list kept over steps. The wall-contact clamp, the last thing to move a particle in a
+  // step, is part of that kernel (SymplecticCorrector::contact).
   bool drift_in_corrector() const {
-    return s_.fused_passes && use_list_ && s_.list_steps > 1 && !contact_count_.size();
+    return s_.fused_passes && use_list_ && s_.list_steps > 1;
   }
   // Whether the next step may keep this list (and skip the sort): it has served fewer than
   // list_steps steps and no particle can move more than the allowance from its place at the
@@ -771,7 +782,8 @@ class Engine final : public EngineBase {
     if (!contact_count_.size()) return 0;
     return Exec::reduce_sum(contact_count_.data(), n_, reduce_scratch_);
   }
-  // The no-penetration clamp after a position update (mDBC, ghost; physics.wall_contact).
+  // The no-penetration clamp after Verlet's position update (mDBC, ghost; physics.wall_contact),
+  // as a pass of its own; the Symplectic corrector does it itself (contact_wall_).
   void wall_contact(const StepCoefficients& c) {
     if (!contact_count_.size()) return;
     const WallContactPass w{grid(), neighbour_list(), real(s_.wall_contact_distance), real(s_.dp), c.bodies, ghost_.data(),
@@ -914,6 +926,10 @@ class Engine final : public EngineBase {
     ForcePass<Kernel, V, D, Extras, Route> f{e.interaction_params(), k, e.pos_.data(), e.vel_rho_.data(), e.press_.data(), e.sps_.data(),
                               e.nu_.data(), e.ace_drho_.data(), e.visc_dt_.data(), e.nu_.data(),
                               e.body_force_.data()};
+    if (e.corrector_pass_ && e.contact_wall_.size()) {  // the clamp's walls, for SymplecticCorrector
+      f.p.contact_ghost = e.ghost_.data();
+      f.p.contact_wall = e.contact_wall_.data();
+    }
     if constexpr (!Extras) {  // select_force's promise: none of the sums the lean pass drops is asked for
       if (f.p.shift || f.p.force_code != code_t(-2) || f.p.viscous_moments)
         throw std::logic_error("ForcePass without extras was picked for a scene that needs them");
@@ -1105,6 +1121,7 @@ class Engine final : public EngineBase {
   Buffer<Exec, Real4> shift_, pos_carry_;
   std::uint32_t list_capacity_ = 0;
   Buffer<Exec, std::int32_t> flags_, contact_count_;
+  Buffer<Exec, std::int32_t> contact_wall_;  // Symplectic with the clamp: the wall of each fluid particle (-1: none)
   Buffer<Exec, SymTensor> sps_;
   std::vector<Real4> ghost_by_id_;
   typename Exec::ReduceScratch reduce_scratch_;

@@ -318,7 +318,10 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
       s.viscosity != ViscosityKind::artificial)
     b += 16;
   if (s.force_body >= 0) b += 16;        // force probe accumulator
-  if (s.wall_contact_distance > 0) b += 4;  // the wall-contact clamp's counter
+  if (s.wall_contact_distance > 0) {
+    b += 4;                                                    // the wall-contact clamp's counter
+    if (s.integrator == IntegratorKind::symplectic) b += 4;    // and each fluid particle's wall
+  }
   if (s.shifting != ShiftingKind::none) b += 16;  // grad C and div r of the shifting pass
   if (s.compensated_positions) b += 16;  // the positions' rounding remainders
   if (s.non_newtonian) {

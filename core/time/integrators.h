@@ -4,6 +4,7 @@
 // positions imposed; velocity = the body's velocity (0 for fixed walls).
 #pragma once
 
+#include "boundaries/contact/clamp.h"
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
 #include "core/physics/eos_tait.h"
@@ -222,6 +223,32 @@ struct SymplecticCorrector {
   Real4* carry = nullptr;        // position rounding remainders (add_compensated), or null: plain
   real* press = nullptr;         // the pressure of the density written (SolverSetup::fused_passes), or null
   TaitEos eos{};
+  // The wall-contact clamp (physics.wall_contact, boundaries/contact/wall_contact.h) of a
+  // fluid particle at x^(n+1), against the wall that this step's second force pass found
+  // nearest at x^(n+1/2) (InteractionParams::contact_wall: a boundary index, -1 for none), or
+  // null: no clamp. The wall particle's place at n+1 is its place at n (pos0; fixed walls never
+  // move) plus its body's displacement over the step, so that no thread reads a position that
+  // another thread of this kernel writes.
+  const std::int32_t* contact_wall = nullptr;
+  const Real4* contact_ghost = nullptr;  // the walls' ghost offsets g_b
+  real contact_s_min = 0, contact_depth_max = 0;  // m
+  std::int32_t* contact_count = nullptr;  // per slot: how often the clamp acted
+
+  BREACH_HD void contact(int i, Real4& p, Real4& v) const {
+    const int w = contact_wall[i];
+    if (w < 0) return;
+    Real4 pw = pos0[w];
+    Vec3 v_wall{0, 0, 0};
+    const code_t cw = code_of(pw);
+    if (is_body(cw)) {
+      const int b = cw - kBodyBase;
+      pw.x += c.bodies.delta[b].x;
+      pw.y += c.bodies.delta[b].y;
+      pw.z += c.bodies.delta[b].z;
+      v_wall = c.bodies.velocity[b];
+    }
+    if (clamp_to_wall(p, v, nullptr, pw, contact_ghost[w], v_wall, contact_s_min, contact_depth_max)) contact_count[i] += 1;
+  }
 
   BREACH_HD void operator()(int i) const {
     Real4 p = pos0[i];
@@ -243,6 +270,7 @@ struct SymplecticCorrector {
       if (shift) d = d + shift_displacement(shifting, shift[i], xyz(vel_rho[i]), dt);
       add_position(p, d, carry != nullptr, rem);
       apply_domain(c.domain, p, out);
+      if (contact_wall && is_fluid(code_of(p))) contact(i, p, out);
     } else {
       out = Real4{0, 0, 0, rmax(rho, c.rho0)};
       move_boundary(c, code, p, out, carry != nullptr, rem);
