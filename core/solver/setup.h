@@ -106,7 +106,7 @@ struct SolverSetup {
   //   and corrector, the mDBC and ghost passes), so a force pass after them needs no
   //   PressurePass of its own (Engine::press_valid_);
   // - the neighbour list's drift maxima (DriftTerms) taken in the Symplectic corrector's
-  //   kernel where no wall-contact clamp moves particles after it.
+  //   kernel, after the update and the wall-contact clamp (SymplecticCorrector::contact).
   bool fused_passes = true;
   NeighbourListMode neighbour_list = NeighbourListMode::automatic;
   // run.position_update: positions carry their rounding remainder (integrators.h,
