@@ -7,7 +7,8 @@
 # /tmp/call2, packed into $OUT/call2.tgz after each):
 #  1. the gpu tests but the whole-run CpuGpuRun (their mDBC and ghost cases run the new clamp);
 #  2. breach against breach_c0 in turns, two rounds, 300 steps after 30: the issue 5 rows;
-#  3. the gates with run.cuda_lanes=4 (auto gives 2);
+#  3. the gates with run.cuda_lanes=4 (auto gives 2); mDBC at 107 k with other module-pass lanes
+#     and with the step overlap;
 #  4. Nsight Compute's kernel tables of dsph_107k_mdbc and the Carbopol gate (SLIM=1 stops here);
 #  5. issue 5's other points with this build, as call 1 did for 09aa8dd: each effect on and off,
 #     the CPU backend's OpenMP speed-up (1 .. 16 threads), the scaling series, whole runs;
@@ -32,6 +33,15 @@ snap; echo "== t=$SECONDS lanes"
 for r in 1 2; do
   $B/breach bench --backend cuda --steps 300 --warmup 30 --only carbopol_gate_300k_mdbc,water_gate_300k_mdbc \
     --set run.cuda_lanes=4 --csv $R/lanes4_r$r.csv 2>&1 | tail -n +2 | grep -v "^/tmp"
+done
+snap; echo "== t=$SECONDS mdbc settings"
+# Behind mDBC walls at 107 k: the module pass's lanes (auto gives 4) and the step overlap (auto:
+# off behind mDBC), with both update schedules; two rounds in turns.
+for r in 1 2; do
+  for s in run.cuda_boundary_lanes=2 run.cuda_boundary_lanes=8 run.step_overlap=on; do
+    $B/breach bench --backend cuda --steps 300 --warmup 30 --only dsph_107k_mdbc,dsph_107k_mdbc_predictor \
+      --set $s --csv $R/mdbc_${s#run.}_r$r.csv 2>&1 | tail -n +2 | grep -v "^/tmp" | sed "s|^|$s |"
+  done
 done
 snap; echo "== t=$SECONDS kernel tables"
 KERNEL_ROWS="dsph_107k_mdbc carbopol_gate_300k_mdbc" STAGES=K bash .ci/device-check
