@@ -9,7 +9,9 @@
 //  * deeper than depth_max (1 dp): untouched (it came from the dry side);
 //  * on a body moving at v_wall: the relative approach velocity goes, so the particle ends
 //    with the wall's normal velocity;
-//  * on Verlet's second velocity level, the same rule.
+//  * on Verlet's second velocity level, the same rule;
+//  * the Symplectic route: the corrector's kernel clamps x^(n+1) against the wall that the
+//    force pass handed it (SymplecticCorrector::contact), a body's wall moved by its step.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +20,7 @@
 #include "boundaries/contact/wall_contact.h"
 #include "core/exec/exec_cpu.h"
 #include "core/neighbours/cell_list.h"
+#include "core/time/integrators.h"
 
 namespace breach {
 namespace {
@@ -131,6 +134,66 @@ TEST(WallContact, VerletSecondLevelLosesItsApproachToo) {
   EXPECT_FLOAT_EQ(o.vel[i].z, 0.0f);
   EXPECT_FLOAT_EQ(o.prev[i].z, 0.0f);
   EXPECT_FLOAT_EQ(o.prev[i].x, 0.3f);
+}
+
+// The corrector's clamp on its own: wall particle 0 half a dp under the bed's surface z = 0
+// (ghost offset dp upwards), fluid particles above it falling at 1 m/s with no force, a step
+// of dt = 0.2 dp / (1 m/s), so that a particle starting 0.3 dp above the surface ends 0.1 dp
+// above it, below s_min.
+struct CorrectorCase {
+  std::vector<Real4> pos0, vel0, pos, vel;
+  std::vector<std::int32_t> wall, count;
+};
+CorrectorCase corrector_step(code_t wall_code, Vec3 wall_delta, Vec3 wall_velocity, std::vector<std::int32_t> wall_of) {
+  CorrectorCase c;
+  const real dp = real(kDp);
+  c.pos0 = {Real4{0.1f, 0, -0.5f * dp, code_as_real(wall_code)}, Real4{0.1f, 0, 0.3f * dp, code_as_real(kFluid)},
+            Real4{0.2f, 0, 0.3f * dp, code_as_real(kFluid)}};
+  c.vel0 = {Real4{wall_velocity.x, 0, wall_velocity.z, 1000}, Real4{0.3f, 0, -1.0f, 1000}, Real4{0.3f, 0, -1.0f, 1000}};
+  c.pos = c.pos0;
+  c.vel = c.vel0;
+  c.wall = std::move(wall_of);
+  c.count.assign(3, 0);
+  const std::vector<Real4> ace(3, Real4{0, 0, 0, 0}), ghost = {Real4{0, 0, dp, 0}, Real4{}, Real4{}};
+  StepCoefficients k{};
+  k.dt = real(0.2 * kDp);
+  k.gravity = Vec3{0, 0, 0};
+  k.rho0 = 1000;
+  k.domain.lo = Vec3{-1, -1, -1};
+  k.domain.hi = Vec3{1, 1, 1};
+  k.bodies.n = 1;
+  k.bodies.delta[0] = wall_delta;
+  k.bodies.velocity[0] = wall_velocity;
+  SymplecticCorrector cor{k, c.pos0.data(), c.vel0.data(), ace.data(), c.pos.data(), c.vel.data()};
+  cor.contact_wall = c.wall.data();
+  cor.contact_ghost = ghost.data();
+  cor.contact_s_min = real(0.25 * kDp);
+  cor.contact_depth_max = real(kDp);
+  cor.contact_count = c.count.data();
+  for (int i = 0; i < 3; ++i) cor(i);
+  return c;
+}
+
+TEST(WallContact, SymplecticCorrectorClampsAgainstTheWallItIsGiven) {
+  // Particle 1 has the wall, particle 2 none (-1: its force pass met no wall surface point).
+  const CorrectorCase c = corrector_step(kFixedWall, Vec3{0, 0, 0}, Vec3{0, 0, 0}, {-1, 0, -1});
+  EXPECT_NEAR(c.pos[1].z, 0.25 * kDp, 1e-7);
+  EXPECT_FLOAT_EQ(c.vel[1].z, 0.0f);
+  EXPECT_FLOAT_EQ(c.vel[1].x, 0.3f);
+  EXPECT_NEAR(c.pos[2].z, 0.1 * kDp, 1e-7);  // unclamped: the corrector's own update
+  EXPECT_FLOAT_EQ(c.vel[2].z, -1.0f);
+  EXPECT_EQ(c.count[1], 1);
+  EXPECT_EQ(c.count[2], 0);
+}
+
+TEST(WallContact, SymplecticCorrectorMovesABodysWallWithItsStep) {
+  // The bed is a body rising 0.1 dp over the step at 0.17 m/s: its surface ends at z = 0.1 dp,
+  // the particle (at 0.1 dp) is 0 above it, and goes back to 0.35 dp with the wall's velocity.
+  const CorrectorCase c = corrector_step(kBodyBase, Vec3{0, 0, real(0.1 * kDp)}, Vec3{0, 0, 0.17f}, {-1, 0, -1});
+  EXPECT_NEAR(c.pos[1].z, 0.35 * kDp, 1e-7);
+  EXPECT_NEAR(c.vel[1].z, 0.17, 1e-6);
+  EXPECT_NEAR(c.pos[0].z, -0.4 * kDp, 1e-7);  // the wall particle itself moved by its body
+  EXPECT_EQ(c.count[1], 1);
 }
 
 }  // namespace
