@@ -6,8 +6,9 @@
 //   - the pair rule: plain data telling the fused pass how boundary neighbours enter.
 // Core loops never branch on the module type; adding a module is one folder plus one line
 // in boundaries/registry.cpp. One pass is shared rather than owned: the wall-contact clamp
-// (boundaries/contact/wall_contact.h), which the engine runs after each position update for
-// any module with ghost offsets (uses_ghost_offsets) when physics.wall_contact is "clamp".
+// (boundaries/contact/wall_contact.h), which the engine applies after each position update for
+// any module with ghost offsets (uses_ghost_offsets) when physics.wall_contact is "clamp" (in
+// the Symplectic corrector's kernel, or as a pass of its own after Verlet's update).
 #pragma once
 
 #include <cstddef>

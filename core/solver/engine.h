@@ -716,7 +716,9 @@ class Engine final : public EngineBase {
   bool neighbour_list_on() const override { return use_list_; }
   int force_lanes() const override { return force_lanes_; }
   int boundary_lanes() const override { return boundary_lanes_; }
-  int contact_lanes() const override { return contact_lanes_; }
+  // The clamp's own pass's lanes; 0 where it has none (no clamp, or Symplectic, whose corrector
+  // applies it: contact_wall_).
+  int contact_lanes() const override { return contact_count_.size() && !contact_wall_.size() ? contact_lanes_ : 0; }
   std::int64_t overlapped_steps() const override { return overlapped_steps_; }
   std::int64_t overlap_misses() const override { return overlap_misses_; }
   std::int64_t list_overflows() override {

@@ -60,7 +60,7 @@ class EngineBase {
   // Threads per particle in the force pass (run.cuda_lanes; 1 on the CPU).
   virtual int force_lanes() const { return 1; }
   virtual int boundary_lanes() const { return 1; }  // the mDBC/ghost pass's (run.cuda_boundary_lanes)
-  virtual int contact_lanes() const { return 1; }   // the wall-contact clamp's (run.cuda_contact_lanes)
+  virtual int contact_lanes() const { return 1; }   // the wall-contact clamp's own pass's (run.cuda_contact_lanes; 0: none)
   // run.step_overlap: steps whose successor's first force pass was queued before their read,
   // and how many of those passes the next step's sort made void.
   virtual std::int64_t overlapped_steps() const { return 0; }
