@@ -48,6 +48,26 @@ struct CellStart {
   }
 };
 
+// A wall pass (MdbcPass, GhostPass) over the boundary particles only. The sort puts them
+// after the fluid and before the particles out of the domain (CellKeys), so they are the
+// sorted indices [cell_start[n_cells], cell_start[2 n_cells]): thread k takes the k-th of them.
+// The launch covers the scene's boundary particles (`n_boundary` threads' worth); a body
+// particle that has left the domain sorts among the out ones, and a thread past the range
+// returns. On the GPU the fluid's threads (the first 55 % of the DualSPHysics case at 107 k)
+// then no longer pass through the kernel before any wall's walk can start.
+template <class F>
+struct OnBoundary {
+  static constexpr int cuda_min_blocks_per_sm = F::cuda_min_blocks_per_sm;
+  F f;
+  const std::uint32_t* first;  // cell_start + n_cells
+  std::uint32_t n_cells;
+  BREACH_HD void operator()(int k, Lanes ln = {}) const {
+    const std::uint32_t i = first[0] + std::uint32_t(k);
+    if (i >= first[n_cells]) return;  // all of a particle's lanes take the same branch
+    f(int(i), ln);
+  }
+};
+
 template <class T>
 struct Gather {
   const T* src;

@@ -192,6 +192,7 @@ class Engine final : public EngineBase {
   Engine(const SolverSetup& s, const ParticleSet& ps) : s_(s), n_(ps.size()) {
     use_list_ = uses_neighbour_list(s_, Exec::neighbour_list_default);
     force_lanes_ = breach::force_lanes(s_.cuda_lanes, std::int64_t(ps.n_fluid), Exec::resident_threads());
+    n_boundary_ = std::int64_t(ps.n_wall + ps.n_body);
     boundary_lanes_ =
         breach::force_lanes(s_.cuda_boundary_lanes > 0 ? s_.cuda_boundary_lanes : s_.cuda_lanes,
                             std::int64_t(ps.n_wall + ps.n_body), Exec::resident_threads(), 3);
@@ -271,11 +272,6 @@ class Engine final : public EngineBase {
     // them; rewritten by the module's pass before every use, so never sorted or saved.
     if (boundary_->pair_rule().viscous_velocity_field && s_.viscosity != ViscosityKind::artificial)
       viscous_vel_.resize(n_);
-    // run.step_overlap: the walls' values before a queued force pass (drop_queued_force).
-    if (overlap_keeps_walls(s_, use_list_)) {
-      spec_vel_rho_.resize(n_);
-      if (viscous_vel_.size()) spec_viscous_vel_.resize(n_);
-    }
     // The wall-contact clamp's counter (boundaries/contact/wall_contact.h), when it is on.
     if (s_.wall_contact_distance > 0) {
       contact_count_.resize(n_);
@@ -311,7 +307,7 @@ class Engine final : public EngineBase {
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
                     viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + contact_wall_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes() +
-                    node_index_.bytes() + node_count_.bytes() + spec_vel_rho_.bytes() + spec_viscous_vel_.bytes();
+                    node_index_.bytes() + node_count_.bytes();
     return n_ ? b / n_ : 0;
   }
 
@@ -400,12 +396,9 @@ class Engine final : public EngineBase {
       // it again. It is queued only where the list is likely to serve: the drift measured at
       // the last read, plus two steps' reach, within the allowance.
       if (s_.step_overlap && list_likely_serves_two_steps()) {
-        // The module's pass writes the wall particles' values, and one whose node sees no fluid
-        // keeps its last ones: kept here, so that a pass the sort voids leaves no trace.
-        if (spec_vel_rho_.size()) {
-          spec_vel_rho_.copy_from(vel_rho_);
-          if (viscous_vel_.size()) spec_viscous_vel_.copy_from(viscous_vel_);
-        }
+        // The module's pass it runs (mDBC, ghost walls) derives every value it writes from the
+        // fluid at x^(n+1) alone, and the sort's pass rewrites them all: a voided pass leaves
+        // nothing to undo (boundary_values_at_state).
         shift_pass_ = false;
         force_(*this);
         force_queued_ = true;
@@ -420,7 +413,7 @@ class Engine final : public EngineBase {
     // Verlet's next dt comes from its next force pass: this one's, with room to grow.
     list_still_valid_ = list_serves_next_step(m, s_.integrator == IntegratorKind::verlet ? 1.5 * r.dt : dt_next_);
     if (!list_still_valid_ && force_queued_) {  // the queued pass used a list that does not serve: the sort redoes it
-      drop_queued_force();
+      force_queued_ = false;
       ++overlap_misses_;
     }
     r.time = t_;
@@ -429,7 +422,7 @@ class Engine final : public EngineBase {
   }
 
   EngineState save_state() override {
-    drop_queued_force();  // the state is the step's end, as without run.step_overlap
+    boundary_values_at_state();
     Exec::synchronize();
     // The step after a checkpoint rebuilds the list, as a run resumed from it does (restore
     // sorts): so a resumed run continues bit for bit (tests/cli/kill_and_resume.sh).
@@ -679,16 +672,16 @@ class Engine final : public EngineBase {
     last_reach_ = 1.1 * step;
     return last_drift_ + last_reach_ <= list_drift_allowance();
   }
-  // Undoes a queued first force pass (run.step_overlap): the walls' values go back to those
-  // the step ended with; the next step runs the pass again.
-  void drop_queued_force() {
-    if (!force_queued_) return;
-    force_queued_ = false;
-    if (spec_vel_rho_.size()) {
-      press_valid_ = false;
-      vel_rho_.copy_from(spec_vel_rho_);
-      if (viscous_vel_.size()) viscous_vel_.copy_from(spec_viscous_vel_);
-    }
+  // The values of mDBC's and the ghost walls' particles that a state holds (save_state): those
+  // the module's pass gives at the state's positions, the ones the next force pass sees. They
+  // are derived from the fluid (the pass rewrites every one it owns before each use), so no
+  // result depends on them; fixing them here makes a state the same with run.step_overlap and
+  // without, where a queued pass has already computed them at x^(n+1) and the step's end
+  // holds the integrator's. A module without a pass (DBC) has nothing to refresh.
+  void boundary_values_at_state() {
+    if (force_queued_ || boundary_->prepare_kind() == BoundaryPrepareKind::none) return;
+    if (s_.kernel == KernelKind::wendland) boundary_pass(wendland());
+    else boundary_pass(cubic());
   }
   // Whether, at the end of a step and before its limits are read, the list will likely serve
   // the next step: list_serves_next_step's test with the drift of the last read (0 after a
@@ -857,6 +850,12 @@ class Engine final : public EngineBase {
     return p;
   }
 
+  template <class F>
+  passes::OnBoundary<F> on_boundary(const F& f) const {
+    const GridView g = grid();
+    return passes::OnBoundary<F>{f, g.cell_start + g.n_cells, g.n_cells};
+  }
+
   // The boundary module's device pass (one dispatch point, like the kernel's), before every
   // force pass; and before a snapshot (mDBC, Marrone ghosts: the boundary state is derived
   // from the fluid), so that the snapshot shows what the force pass sees.
@@ -880,7 +879,7 @@ class Engine final : public EngineBase {
         m.eos = eos_();
         m.nl = node_list();
         m.node_fluid = node_flags_ ? node_fluid_.data() : nullptr;
-        Exec::for_each_lanes(n_, boundary_lanes_, m);
+        Exec::for_each_lanes(n_boundary_, boundary_lanes_, on_boundary(m));
       } else {  // ghost_particles; wall accelerations 0: Breach's motions are piecewise-constant velocities
         GhostPass<Kernel> gp{grid(), k, eos_(), real(s_.mass_fluid), s_.dim,
                              Vec3{real(s_.gravity[0]), real(s_.gravity[1]), real(s_.gravity[2])},
@@ -892,7 +891,7 @@ class Engine final : public EngineBase {
         gp.press = fused_press();
         gp.nl = node_list();
         gp.node_fluid = node_flags_ ? node_fluid_.data() : nullptr;
-        Exec::for_each_lanes(n_, boundary_lanes_, gp);
+        Exec::for_each_lanes(n_boundary_, boundary_lanes_, on_boundary(gp));
       }
     }
   }
@@ -1104,11 +1103,11 @@ class Engine final : public EngineBase {
   static constexpr int kDriftSlot = 2 * passes::DtTerms::K;
   static constexpr int kLimitSlots = kDriftSlot + passes::DriftTerms::K;
   int force_lanes_ = 1;  // threads per particle in the force pass (force_lanes, setup.h)
+  std::int64_t n_boundary_ = 0;  // the scene's wall and body particles (OnBoundary's launch)
   int boundary_lanes_ = 1;  // and in the boundary module's pass (MdbcPass, GhostPass): walkers are wall particles
   int contact_lanes_ = 1;   // and in the wall-contact clamp (run.cuda_contact_lanes)
   // run.step_overlap (Engine::step): the next step's first force pass is queued before the read
   typename Exec::HostRead host_read_;
-  Buffer<Exec, Real4> spec_vel_rho_, spec_viscous_vel_;  // the walls' values before a queued pass
   bool force_queued_ = false;
   // press_ holds the EOS pressure of every particle's density (SolverSetup::fused_passes):
   // set by PressurePass, kept by every kernel given fused_press(), cleared by whatever writes

@@ -302,11 +302,6 @@ std::uint32_t neighbour_list_capacity(const SolverSetup& s) {
   return std::max<std::uint32_t>(cap, 32u);
 }
 
-bool overlap_keeps_walls(const SolverSetup& s, bool list) {
-  return s.step_overlap && list && s.list_steps > 1 && s.integrator == IntegratorKind::symplectic &&
-         make_boundary_module(s.boundary, s.boundary_options)->prepare_kind() != BoundaryPrepareKind::none;
-}
-
 std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
   std::size_t b = 16 /*pos*/ + 16 /*vel_rho*/ + 4 /*id*/ + 16 /*ace_drho*/ + 4 /*pressure*/ + 4 /*viscous dt term*/ +
                   4 * 2 /*keys, order*/ + 16 + 4 /*permutation scratch*/ + 4 /*flags*/;
@@ -333,12 +328,6 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
   }
   if (list) b += 4 * std::size_t(neighbour_list_capacity(s)) + 4;  // candidates, counts
   if (list && s.list_steps > 1) b += 16;  // the positions at the list's build (its drift check)
-  if (overlap_keeps_walls(s, list)) {  // run.step_overlap: the walls' values before a queued pass
-    b += 16;
-    if (make_boundary_module(s.boundary, s.boundary_options)->pair_rule().viscous_velocity_field &&
-        s.viscosity != ViscosityKind::artificial)
-      b += 16;
-  }
   {  // walls that list around themselves: a second list around their ghost nodes
      // (run.node_lists = "on"), or which ghost nodes see fluid (passes::NodeSeesFluid)
     const auto module = make_boundary_module(s.boundary, s.boundary_options);

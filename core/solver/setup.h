@@ -176,8 +176,5 @@ std::uint32_t neighbour_list_capacity(const SolverSetup& s);
 // Bytes per particle of the engine's fields for a setup, with or without the neighbour list
 // (mirrors Engine's buffers; `breach check` reports it).
 std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list);
-// Whether run.step_overlap keeps a copy of the walls' values (Engine::drop_queued_force):
-// a Symplectic run whose list serves several steps, behind a module with a pass (mDBC, ghost).
-bool overlap_keeps_walls(const SolverSetup& s, bool list);
 
 }  // namespace breach

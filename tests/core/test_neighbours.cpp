@@ -160,5 +160,49 @@ TEST(Neighbours, PeriodicAll3D) {
   for (int reach : {1, 2}) check_against_brute_force({3, {true, true, true}, reach});
 }
 
+// OnBoundary (cell_list.h): after the sort, a wall pass launched over the scene's boundary
+// particles visits each wall and body particle in the domain once, in sorted order, and no
+// fluid particle or particle out of the domain (a body particle that left sorts among those).
+struct VisitCounter {
+  static constexpr int cuda_min_blocks_per_sm = 0;
+  int* visits;
+  BREACH_HD void operator()(int i, Lanes = {}) const { ++visits[i]; }
+};
+TEST(Neighbours, OnBoundaryVisitsEachBoundaryParticleOnce) {
+  DomainSpec d;
+  d.dim = 3;
+  d.min = {0, 0, 0};
+  d.max = {1.0, 0.6, 0.5};
+  const int n = 3000;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Real4> host(n);
+  std::size_t n_boundary = 0;
+  for (int i = 0; i < n; ++i) {
+    const code_t c = i % 3 == 0 ? kFixedWall : i % 7 == 0 ? code_t(kBodyBase + 1) : kFluid;
+    if (is_boundary(c)) ++n_boundary;
+    host[i] = Real4{real(u(rng)), real(0.6 * u(rng)), real(0.5 * u(rng)), code_as_real(c)};
+  }
+  // Out of the domain: two fluid particles and three body particles the scene counted.
+  for (int i : {1, 2, 7, 14, 28}) host[i].w = code_as_real(kOut);
+  Buffer<CpuExec, Real4> pos, tmp;
+  pos.upload(host);
+  CellList<CpuExec> cells(d, 0.09, n);
+  cells.sort(pos.data(), n);
+  cells.permute(pos, tmp);
+  const auto sorted = pos.download();
+  const GridView g = cells.view();
+  std::vector<int> visits(n, 0);
+  CpuExec::for_each_lanes(std::int64_t(n_boundary), 1,
+                          passes::OnBoundary<VisitCounter>{VisitCounter{visits.data()}, g.cell_start + g.n_cells, g.n_cells});
+  std::size_t seen = 0;
+  for (int i = 0; i < n; ++i) {
+    const code_t c = code_of(sorted[i]);
+    EXPECT_EQ(visits[i], is_boundary(c) ? 1 : 0) << "sorted particle " << i << ", code " << c;
+    seen += visits[i];
+  }
+  EXPECT_EQ(seen, n_boundary - 3);  // the three body particles out of the domain are not walls now
+}
+
 }  // namespace
 }  // namespace breach
