@@ -395,7 +395,7 @@ class Engine final : public EngineBase {
       // after the read, by the same test as always); otherwise the next step sorts and runs
       // it again. It is queued only where the list is likely to serve: the drift measured at
       // the last read, plus two steps' reach, within the allowance.
-      if (s_.step_overlap && list_likely_serves_two_steps()) {
+      if (s_.step_overlap && overlap_pays() && list_likely_serves_two_steps()) {
         // The module's pass it runs (mDBC, ghost walls) derives every value it writes from the
         // fluid at x^(n+1) alone, and the sort's pass rewrites them all: a voided pass leaves
         // nothing to undo (boundary_values_at_state).
@@ -672,6 +672,17 @@ class Engine final : public EngineBase {
     last_reach_ = 1.1 * step;
     return last_drift_ + last_reach_ <= list_drift_allowance();
   }
+  // Whether run.step_overlap = "auto" goes on queueing: until more than one queued pass in 32
+  // (after the first 32) has been redone, and from then on for the rest of the run. A redone
+  // pass costs a module pass and a force pass (100-300 us on an H100 at 0.1-0.3 M particles),
+  // the overlap saves 4-10 us a step, so it pays below a miss rate of about 3 %. The list's
+  // drift test cannot foresee the wall-contact clamp's pushes (up to one dp in a step): in
+  // the 3D water gate behind mDBC walls at dp = 10 mm, 55 of 355 queued passes were redone
+  // (session 30; the DualSPHysics case behind mDBC walls gains, the water gate lost 1.5 %).
+  bool overlap_pays() const {
+    return !s_.step_overlap_adaptive || overlapped_steps_ < 32 || 32 * overlap_misses_ <= overlapped_steps_;
+  }
+
   // The values of mDBC's and the ghost walls' particles that a state holds (save_state): those
   // the module's pass gives at the state's positions, the ones the next force pass sees. They
   // are derived from the fluid (the pass rewrites every one it owns before each use), so no
@@ -1111,8 +1122,7 @@ class Engine final : public EngineBase {
   bool force_queued_ = false;
   // press_ holds the EOS pressure of every particle's density (SolverSetup::fused_passes):
   // set by PressurePass, kept by every kernel given fused_press(), cleared by whatever writes
-  // densities without their pressures (a sort, an upload, Verlet's update, a restore of the
-  // walls' values).
+  // densities without their pressures (a sort, an upload, Verlet's update).
   bool press_valid_ = false;
   real* fused_press() { return s_.fused_passes ? press_.data() : nullptr; }
   double last_drift_ = 0, last_reach_ = 0;  // list_serves_next_step's last measure, m

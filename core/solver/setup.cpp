@@ -213,12 +213,10 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
   s.cuda_boundary_lanes = scene.run.cuda_boundary_lanes;
   s.generic_force_route = scene.run.force_route == "generic";
   s.separate_node_lists = scene.run.node_lists == "on";
-  // "auto": on where the boundary module has no pass (DBC), whose walls' values a queued pass
-  // would overwrite: there the copy that undoes it costs more than the overlap gains (H200,
-  // session 27: the water gate with mDBC 0.674 against 0.654-0.658 ms per step).
-  s.step_overlap = scene.run.step_overlap == "on" ||
-                   (scene.run.step_overlap == "auto" &&
-                    make_boundary_module(s.boundary, s.boundary_options)->prepare_kind() == BoundaryPrepareKind::none);
+  // "auto": on, until the run has redone more than one queued pass in 32 (Engine::overlap_pays):
+  // a redone pass costs a module pass and a force pass, the overlap saves a few microseconds.
+  s.step_overlap = scene.run.step_overlap != "off";
+  s.step_overlap_adaptive = scene.run.step_overlap == "auto";
   s.cuda_contact_lanes = scene.run.cuda_contact_lanes;
   s.compensated_positions = scene.run.position_update == "compensated";
   s.neighbour_list = scene.run.neighbour_list == "on"    ? NeighbourListMode::on

@@ -96,10 +96,11 @@ struct SolverSetup {
   int cuda_contact_lanes = 0;   // run.cuda_contact_lanes: the wall-contact clamp's lanes; 0 = auto (cuda_lanes' rule)
   bool generic_force_route = false;  // run.force_route = "generic"
   bool separate_node_lists = false;  // run.node_lists = "on" (engine.h, walls_list_themselves)
-  // run.step_overlap ("on", or "auto" behind DBC walls): a Symplectic step with a neighbour
-  // list queues the next step's first force pass before it waits for its own limits
-  // (Engine::step). Bit for bit the same.
+  // run.step_overlap ("on" or "auto"): a Symplectic step with a neighbour list queues the next
+  // step's first force pass before it waits for its own limits (Engine::step). Bit for bit the
+  // same. Adaptive ("auto"): it stops once more than one queued pass in 32 had to be redone.
   bool step_overlap = false;
+  bool step_overlap_adaptive = false;
   // Passes folded into the kernels before them, bit for bit the same (tests compare true and
   // false; not a scene key):
   // - the EOS pressure written by the kernels that write the density (the Symplectic predictor

@@ -35,8 +35,8 @@ TEST(MemoryReport, CheckEstimateEqualsEngineAllocation) {
       {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=mdbc"}},
       {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=mdbc", "run.node_lists=on"}},
       {"gate3d_carbopol.toml", {"run.neighbour_list=on", "physics.boundary=ghost", "run.node_lists=on"}},
-      // run.step_overlap: a copy of the walls' values (with ghosts and a viscous term, of their
-      // no-slip velocities too)
+      // run.step_overlap behind walls with a pass: no copy of the walls' values (since session
+      // 30), so these count what the cases without it count
       {"gate3d_water.toml", {"run.neighbour_list=on", "physics.boundary=mdbc", "run.step_overlap=on"}},
       {"gate3d_water.toml",
        {"run.neighbour_list=on", "physics.boundary=ghost", "physics.viscosity=laminar", "run.step_overlap=on"}},

@@ -286,6 +286,39 @@ TEST(StepOverlap, RunsAreBitwiseTheStepWithoutOverlap) {
   }
 }
 
+// run.step_overlap = "auto" stops queueing once more than one queued pass in 32 was redone
+// (Engine::overlap_pays): behind mDBC walls in the 3D water gate, the wall-contact clamp's
+// pushes void a fifth of the passes "on" queues. The run stays bit for bit the run without.
+TEST(StepOverlap, AutoStopsWhereQueuedPassesAreRedone) {
+  std::vector<std::string> sets = {"run.dp=0.02", "output.snapshot_interval=0", "run.neighbour_list=on",
+                                   "physics.integrator=symplectic", "physics.boundary=mdbc"};
+  auto engine_with = [&](const char* mode) {
+    std::vector<std::string> v = sets;
+    v.push_back(std::string("run.step_overlap=") + mode);
+    const Scene sc = read_scene(testing::case_path("gate3d_water.toml"), v);
+    const ParticleSet ps = build_particles(sc);
+    return make_engine("cpu", make_setup(sc, ps), ps);
+  };
+  auto on = engine_with("on"), automatic = engine_with("auto"), off = engine_with("off");
+  for (int k = 0; k < 250; ++k) {
+    on->step();
+    automatic->step();
+    off->step();
+  }
+  std::printf("on: %lld queued, %lld redone; auto: %lld queued, %lld redone\n",
+              static_cast<long long>(on->overlapped_steps()), static_cast<long long>(on->overlap_misses()),
+              static_cast<long long>(automatic->overlapped_steps()), static_cast<long long>(automatic->overlap_misses()));
+  // The case is one where queueing does not pay: "on" redoes more than one pass in 32.
+  ASSERT_GT(32 * on->overlap_misses(), on->overlapped_steps());
+  ASSERT_GE(automatic->overlapped_steps(), 32);  // auto queued at first
+  // auto passed the bound and queued nothing after: its count is where the bound was passed.
+  EXPECT_GT(32 * automatic->overlap_misses(), automatic->overlapped_steps());
+  EXPECT_LT(automatic->overlapped_steps(), on->overlapped_steps());
+  EXPECT_EQ(off->overlapped_steps(), 0);
+  testing::expect_same_state(*automatic, *off, "auto against off", 1e-3);
+  testing::expect_same_state(*on, *off, "on against off", 1e-3);
+}
+
 // SolverSetup::fused_passes: the kernels that write densities (the Symplectic predictor and
 // corrector, the mDBC and ghost passes) write their EOS pressures too, so a force pass runs
 // PressurePass only after a sort, a Verlet step or a restore; and without a wall-contact clamp

@@ -3,18 +3,17 @@
 # (passes::OnBoundary, core/neighbours/cell_list.h) and the step overlap without its copy of
 # the walls' values (Engine::boundary_values_at_state), against 4a13c82 (session 29's last
 # commit). Carry .device-carry-packed made by
-#   bash .ci/device-pack build-cuda c0=/tmp/c0
-# with breach = this session's build and breach_c0 = 4a13c82. Stages (results in /tmp/call1,
-# packed into $OUT/call1.tgz after each):
-#  1. the gpu tests but the whole-run CpuGpuRun (CudaStepOverlap's mDBC and ghost cases run the
-#     overlap without the copy; every mDBC and ghost case runs OnBoundary);
-#  2. breach against breach_c0 in turns, two rounds, 300 steps after 30, the step overlap as
+#   NO_TESTS=1 bash .ci/device-pack build-cuda c0=/tmp/c0
+# with breach = this session's build and breach_c0 = 4a13c82 (three executables with the gpu
+# tests' would pass the device tool's 64 MiB; the tests run in the next call). Stages
+# (results in /tmp/call1, packed into $OUT/call1.tgz after each):
+#  1. breach against breach_c0 in turns, two rounds, 300 steps after 30, the step overlap as
 #     each build's default;
-#  3. this build with run.step_overlap on and off in turns, two rounds, behind mDBC and ghost
+#  2. this build with run.step_overlap on and off in turns, two rounds, behind mDBC and ghost
 #     walls;
-#  4. this build with run.cuda_boundary_lanes = 8 and 16 at 107 k (the fluid's threads no
+#  3. this build with run.cuda_boundary_lanes = 8 and 16 at 107 k (the fluid's threads no
 #     longer multiply with the lanes);
-#  5. Nsight Compute's kernel table of dsph_107k_mdbc, both builds (MdbcPass per launch).
+#  4. Nsight Compute's kernel table of dsph_107k_mdbc, both builds (MdbcPass per launch).
 set -uo pipefail
 rm -rf .device-carry && tar xzf .device-carry-packed/carry.tgz
 export LD_LIBRARY_PATH=$PWD/.device-carry/lib BREACH_SOURCE_DIR=$PWD
@@ -23,9 +22,6 @@ R=/tmp/call1
 snap() { tar czf $OUT/call1.tgz -C /tmp call1; }
 mkdir -p $R
 nvidia-smi --query-gpu=name,driver_version,clocks.max.sm --format=csv | tee $R/gpu.txt
-echo "== t=$SECONDS gpu tests"
-GPU_TIMEOUT=200 STAGES=T bash .ci/device-check
-cp /tmp/check/gpu_tests.log $R/ 2>/dev/null
 snap; echo "== t=$SECONDS ab rows"
 ROWS=dsph_107k,dsph_107k_mdbc,dsph_107k_mdbc_predictor,dsph_107k_ghost,dsph_1m_mdbc,carbopol_gate_300k_mdbc,water_gate_300k_mdbc
 ROUNDS=2 BENCHES=$ROWS TAG=rows bash .ci/device-ab
