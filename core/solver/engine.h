@@ -677,7 +677,7 @@ class Engine final : public EngineBase {
   // pass costs a module pass and a force pass (100-300 us on an H100 at 0.1-0.3 M particles),
   // the overlap saves 4-10 us a step, so it pays below a miss rate of about 3 %. The list's
   // drift test cannot foresee the wall-contact clamp's pushes (up to one dp in a step): in
-  // the 3D water gate behind mDBC walls at dp = 10 mm, 55 of 355 queued passes were redone
+  // the 3D water gate behind mDBC walls at dp = 10 mm, 54 of 353 queued passes were redone
   // (session 30; the DualSPHysics case behind mDBC walls gains, the water gate lost 1.5 %).
   bool overlap_pays() const {
     return !s_.step_overlap_adaptive || overlapped_steps_ < 32 || 32 * overlap_misses_ <= overlapped_steps_;
