@@ -49,22 +49,64 @@ BREACH_HD void remove_approach(Real4& v, Vec3 v_wall, Vec3 n) {
   v.z -= u * n.z;
 }
 
-// The constraint itself, for fluid particle p (velocity v; Verlet's level n in v_prev, or
-// null) against the wall surface point of boundary particle pw (its position now) with ghost
-// offset g: whether it acted. v_wall: the wall's velocity (its body's, 0 for fixed walls).
-BREACH_HD bool clamp_to_wall(Real4& p, Real4& v, Real4* v_prev, const Real4& pw, const Real4& g, Vec3 v_wall,
-                             real s_min, real depth_max) {
+// The signed distance of x to the wall at boundary particle pw's surface point
+// x_s = x_b + g / 2, and the direction u in which it grows (the push's direction).
+//  * A face (g.w = 0): the tangent plane, s = (x - x_s) . n, u = n = g / |g|.
+//  * A convex edge (g.w = k + 1: edges[k] = its unit axis a, zero at a vertex, and
+//    cos beta in w; boundaries/normals/normals.h rule 5): n is the bisector, and the two faces'
+//    normals are u_A,B = cos beta n +- sin beta m, m the unit direction of r's part across n
+//    (r = x - x_s with its part along a removed, so the edge is a line, not a point). In the
+//    cone between u_A and u_B the nearest wall point is the edge: s = |r|, u = r / |r|.
+//    Outside it, the face r leans toward: s = r . u_A, u = u_A; behind both faces this is the
+//    larger of the two planes' distances, the signed distance into a convex corner.
+//    The tangent plane with the bisector n instead reaches into the fluid in front of both
+//    faces: the 3D water gate's lower edge kicked fluid 0.4 dp in front of the gate's face
+//    1.4 mm back and down in one step (dp = 10 mm; session 30,
+//    validation/results/cpu-2026-12-24-s30/clamp_jumps_gate3d_water_mdbc_dp10.txt).
+//    Exact in 2D; at a vertex of three faces the cone is an approximation.
+struct WallDistance {
+  real s;  // m
+  Vec3 u;  // unit
+};
+
+BREACH_HD WallDistance wall_distance(Vec3 x, const Real4& pw, const Real4& g, const Real4* edges) {
   const Vec3 xs{pw.x + real(0.5) * g.x, pw.y + real(0.5) * g.y, pw.z + real(0.5) * g.z};
   const real inv = real(1) / sqrtf(g.x * g.x + g.y * g.y + g.z * g.z);
   const Vec3 n{g.x * inv, g.y * inv, g.z * inv};
-  const real s = dot(xyz(p) - xs, n);
-  if (s >= s_min || s < -depth_max) return false;
-  const real push = s_min - s;
-  p.x += push * n.x;
-  p.y += push * n.y;
-  p.z += push * n.z;
-  remove_approach(v, v_wall, n);
-  if (v_prev) remove_approach(*v_prev, v_wall, n);
+  Vec3 r = x - xs;
+  if (g.w == real(0) || !edges) return {dot(r, n), n};
+  const Real4 e = edges[int(g.w) - 1];
+  const Vec3 a = xyz(e);
+  const real ra = dot(r, a);
+  r = Vec3{r.x - ra * a.x, r.y - ra * a.y, r.z - ra * a.z};
+  const real sn = dot(r, n);
+  const Vec3 lat{r.x - sn * n.x, r.y - sn * n.y, r.z - sn * n.z};
+  const real t = sqrtf(norm2(lat));
+  const real cb = e.w, sb = sqrtf(rmax(real(1) - cb * cb, real(0)));
+  if (t <= real(1e-6) * ((sn < 0 ? -sn : sn) + real(1e-9))) return {sn, n};  // on the bisector
+  if (t * cb <= sn * sb) {                                         // the edge is nearest
+    const real rl = sqrtf(sn * sn + t * t);
+    return {rl, Vec3{r.x / rl, r.y / rl, r.z / rl}};
+  }
+  const real it = real(1) / t;
+  const Vec3 u{cb * n.x + sb * lat.x * it, cb * n.y + sb * lat.y * it, cb * n.z + sb * lat.z * it};
+  return {cb * sn + sb * t, u};
+}
+
+// The constraint itself, for fluid particle p (velocity v; Verlet's level n in v_prev, or
+// null) against the wall surface of boundary particle pw (its position now) with ghost
+// offset g and the scene's convex edges (may be null: every surface a plane): whether it
+// acted. v_wall: the wall's velocity (its body's, 0 for fixed walls).
+BREACH_HD bool clamp_to_wall(Real4& p, Real4& v, Real4* v_prev, const Real4& pw, const Real4& g, const Real4* edges,
+                             Vec3 v_wall, real s_min, real depth_max) {
+  const WallDistance w = wall_distance(xyz(p), pw, g, edges);
+  if (w.s >= s_min || w.s < -depth_max) return false;
+  const real push = s_min - w.s;
+  p.x += push * w.u.x;
+  p.y += push * w.u.y;
+  p.z += push * w.u.z;
+  remove_approach(v, v_wall, w.u);
+  if (v_prev) remove_approach(*v_prev, v_wall, w.u);
   return true;
 }
 

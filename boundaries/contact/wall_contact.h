@@ -10,7 +10,8 @@
 // constraint on the fluid particle instead, after each position update:
 //
 //   for fluid particle i, the nearest wall surface point x_s among its boundary
-//   neighbours b (x_s = x_b + g_b / 2, the midpoint of b and its ghost node; the outward
+//   neighbours b, those on convex edges left out (boundaries/normals/normals.h rule 5,
+//   clamp.h) (x_s = x_b + g_b / 2, the midpoint of b and its ghost node; the outward
 //   normal into the fluid n = g_b / |g_b|, from boundaries/normals), and its signed distance
 //   s = (x_i - x_s) . n to the wall's tangent plane there. If s < s_min:
 //       x_i += (s_min - s) n                                  (back to s_min off the wall)
@@ -78,7 +79,8 @@ struct WallContactPass {
   real s_min;               // m
   real depth_max;           // m
   BodyKinematics bodies;    // velocity[b]: body b's velocity over the step
-  const Real4* ghost;       // xyz: g_b = x_ghost - x_b (0: no wetted surface)
+  const Real4* ghost;       // xyz: g_b = x_ghost - x_b (0: no wetted surface); w: edge k + 1, or 0
+  const Real4* edges;       // the convex edges (clamp.h wall_distance), or null
   Real4* pos;
   Real4* vel_rho;
   Real4* vel_rho_prev;      // Verlet's level n (its approach velocity goes too); may be null
@@ -99,8 +101,8 @@ struct WallContactPass {
     const Real4 pw = pos[near.j];
     Real4 v = vel_rho[i];
     Real4 vp = vel_rho_prev ? vel_rho_prev[i] : Real4{};
-    if (!clamp_to_wall(p, v, vel_rho_prev ? &vp : nullptr, pw, ghost[near.j], wall_velocity(bodies, code_of(pw)), s_min,
-                       depth_max))
+    if (!clamp_to_wall(p, v, vel_rho_prev ? &vp : nullptr, pw, ghost[near.j], edges, wall_velocity(bodies, code_of(pw)),
+                       s_min, depth_max))
       return;
     pos[i] = p;
     vel_rho[i] = v;

@@ -413,11 +413,15 @@ WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& ps, Norm
   out.closest.assign(n, {0, 0, 0});
   out.distance.assign(n, 0.0);
   out.ghost_offset.assign(n, {0, 0, 0});
+  out.convex_edge.assign(n, 0);
+  out.edge_axis.assign(n, {0, 0, 0});
+  out.edge_cos.assign(n, 0.0);
 
-  std::size_t c_face = 0, c_edge = 0, c_on = 0, c_bis = 0, c_pick = 0, c_fluid = 0, c_none = 0, c_bound = 0;
+  std::size_t c_face = 0, c_edge = 0, c_on = 0, c_bis = 0, c_pick = 0, c_fluid = 0, c_none = 0, c_bound = 0,
+              c_convex = 0;
   const long nn = static_cast<long>(n);
 #pragma omp parallel for schedule(dynamic, 256) \
-    reduction(+ : c_face, c_edge, c_on, c_bis, c_pick, c_fluid, c_none, c_bound)
+    reduction(+ : c_face, c_edge, c_on, c_bis, c_pick, c_fluid, c_none, c_bound, c_convex)
   for (long i = 0; i < nn; ++i) {
     const code_t code = ps.code[i];
     if (!is_boundary(code)) continue;
@@ -458,12 +462,16 @@ WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& ps, Norm
       d = std::min(d, dc);
     }
     Vec3d nrm{0, 0, 0}, closest{0, 0, 0};
+    bool convex = false;
+    std::vector<Vec3d> edge_faces;  // a convex edge's distinct face normals (into the fluid)
     if (d <= tol) {
       // Rule 3: on the surface, the mean of the distinct fluid normals of the faces here.
       std::vector<Vec3d> normals;
+      std::vector<std::size_t> here;  // the triangles through the particle
       for (std::size_t k = 0; k < cand.size(); ++k) {
         if (cand[k].d > tol) continue;
-        const Vec3d& tn = s.tris[static_cast<std::size_t>(ids[k].idx())].n;
+        here.push_back(static_cast<std::size_t>(ids[k].idx()));
+        const Vec3d& tn = s.tris[here.back()].n;
         bool seen = false;
         for (const Vec3d& m : normals) seen = seen || norm(m - tn) < 1e-9;
         if (!seen) normals.push_back(tn);
@@ -472,6 +480,16 @@ WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& ps, Norm
       Vec3d sum{0, 0, 0};
       for (const Vec3d& m : normals) sum = sum + m;
       nrm = norm(sum) > 1e-9 ? (1.0 / norm(sum)) * sum : normals.front();
+      // A convex edge (fluid in the outer angle): some face through the particle lies behind
+      // another's plane. At a concave one (the tank's inner corner) each lies in front.
+      for (std::size_t a : here)
+        for (std::size_t b : here) {
+          const Tri& ta = s.tris[a];
+          const Tri& tb = s.tris[b];
+          if (norm(ta.n - tb.n) < 1e-9) continue;
+          convex = convex || dot(ta.n, (1.0 / 3.0) * (tb.a + tb.b + tb.c) - closest) < -tol;
+        }
+      if (convex) edge_faces = normals;
       ++c_on;
     } else {
       // Distinct closest points at distance d (within tol).
@@ -517,6 +535,13 @@ WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& ps, Norm
           nrm = dir;
           closest = x + (d / cos_max) * dir;
           bisector = true;
+          convex = true;  // inside the wall, equidistant from faces' interiors: a convex edge
+          for (const Near& m : near) {
+            const Vec3d u = (1.0 / norm(m.c - x)) * (m.c - x);
+            bool seen = false;
+            for (const Vec3d& f : edge_faces) seen = seen || norm(f - u) < 1e-9;
+            if (!seen) edge_faces.push_back(u);
+          }
           ++c_bis;
         } else {
           ++c_pick;
@@ -549,6 +574,24 @@ WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& ps, Norm
     out.distance[i] = d;
     out.ghost_offset[i] = 2.0 * (closest - x);
     if (dim == 2) out.ghost_offset[i][1] = 0;
+    if (convex && edge_faces.size() >= 2) {
+      // Rule 5: the edge's axis (two faces) or none (a vertex), and cos beta = n . u_k.
+      double cos_beta = 1;
+      for (const Vec3d& f : edge_faces) cos_beta = std::min(cos_beta, dot(nrm, f));
+      Vec3d axis{0, 0, 0};
+      if (edge_faces.size() == 2) {
+        axis = cross(edge_faces[0], edge_faces[1]);
+        axis = (1.0 / norm(axis)) * axis;
+        for (int a = 0; a < 3; ++a)  // the rounding of the lattice's coordinates: box edges stay on axes
+          if (std::abs(axis[a]) < 1e-9) axis[a] = 0;
+        axis = (1.0 / norm(axis)) * axis;
+      }
+      if (dim == 2) axis = {0, 1, 0};
+      out.convex_edge[i] = 1;
+      out.edge_axis[i] = axis;
+      out.edge_cos[i] = cos_beta;
+      ++c_convex;
+    }
   }
   report.boundary = c_bound;
   report.face = c_face;
@@ -558,8 +601,33 @@ WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& ps, Norm
   report.picked = c_pick;
   report.fluid_side = c_fluid;
   report.no_surface = c_none;
+  report.convex_edge = c_convex;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+void pack_ghost_offsets(const WallNormals& wn, std::vector<std::array<float, 4>>& ghost,
+                        std::vector<std::array<float, 4>>& edges) {
+  ghost.assign(wn.ghost_offset.size(), {0, 0, 0, 0});
+  edges.clear();
+  std::map<std::array<float, 4>, std::size_t> index;
+  for (std::size_t i = 0; i < ghost.size(); ++i) {
+    for (int a = 0; a < 3; ++a) ghost[i][a] = float(wn.ghost_offset[i][a]);
+    if (i >= wn.convex_edge.size() || !wn.convex_edge[i]) continue;
+    // One entry per distinct edge (axis up to its sign, angle): a few per scene.
+    std::array<float, 4> e{float(wn.edge_axis[i][0]), float(wn.edge_axis[i][1]), float(wn.edge_axis[i][2]),
+                           float(wn.edge_cos[i])};
+    for (int a = 0; a < 3; ++a) e[a] = std::abs(e[a]) < 1e-6f ? 0.0f : e[a];  // rounding; no -0
+    for (int a = 0; a < 3; ++a) {  // the sign: first nonzero component positive
+      if (e[a] == 0.0f) continue;
+      if (e[a] < 0.0f)
+        for (int b = 0; b < 3; ++b) e[b] = e[b] == 0.0f ? 0.0f : -e[b];
+      break;
+    }
+    const auto [it, fresh] = index.emplace(e, edges.size());
+    if (fresh) edges.push_back(e);
+    ghost[i][3] = float(it->second + 1);
+  }
 }
 
 }  // namespace breach

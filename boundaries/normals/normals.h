@@ -60,6 +60,16 @@
 //  ghost_offset = 2 (closest - x_b) and x_ghost = x_b + ghost_offset.
 //  A particle on the fluid side of its nearest face (only a malformed scene gives one) keeps
 //  the mirror ghost, its normal is flipped into the fluid, and NormalsReport counts it.
+//  5. Convex edges: convex_edge marks a particle whose closest point is an edge or vertex
+//     with the fluid in the outer angle: rule 4's bisector (the gate's lower and top corners),
+//     and rule 3 where a face through the particle lies behind another's plane. There the
+//     surface is not the plane through `closest` with normal `normal`, which reaches into the
+//     fluid in front of the faces. edge_axis is the edge's direction (unit; zero at a vertex of
+//     three or more faces; (0, 1, 0) in 2D) and edge_cos = cos beta, beta the angle between
+//     `normal` and each face's normal (1/sqrt2 at a right-angled edge). With these the
+//     wall-contact clamp measures the distance to the two faces (boundaries/contact/clamp.h).
+//     Rule 2's edges (fluid in the inner angle, the tank's corners) are concave and not
+//     marked: there the plane lies behind both faces.
 //
 // 2D (domain.dim = 2): box sections and mesh sections by y = 0 are extruded over a large y
 // range, so closest points stay at y = 0; normal, closest point and offset have y = 0.
@@ -73,6 +83,7 @@
 // closest-point query and one small box query, O(N log T), OpenMP-parallel.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -87,6 +98,9 @@ struct WallNormals {
   std::vector<Vec3d> closest;       // closest surface point (rule 4: where the ghost mirrors), m
   std::vector<double> distance;     // distance to the surface, m, >= 0
   std::vector<Vec3d> ghost_offset;  // x_ghost - x_b = 2 (closest - x_b), m
+  std::vector<unsigned char> convex_edge;  // 1: closest is a convex edge or vertex (rule 5)
+  std::vector<Vec3d> edge_axis;            // rule 5: the edge's unit direction (0: a vertex)
+  std::vector<double> edge_cos;            // rule 5: cos of the angle between normal and faces
 };
 
 // What the rules did, for logs and tests.
@@ -99,9 +113,17 @@ struct NormalsReport {
   std::size_t picked = 0;      // rule 4, one of the equidistant points taken
   std::size_t fluid_side = 0;  // particles on the fluid side of their surface (scene problem)
   std::size_t no_surface = 0;  // particles whose code has no wetted surface at all (zeros)
+  std::size_t convex_edge = 0; // rule 5: closest point on a convex edge or vertex
   std::size_t triangles = 0;   // wetted triangles, all codes
   double seconds = 0;          // wall time of compute_wall_normals
 };
+
+// The ghost offsets as the step loop takes them: xyz g_b, and w = k + 1 where the closest
+// point lies on convex edge k of `edges`, 0 elsewhere; `edges` the distinct convex edges
+// (unit axis, or 0 at a vertex; cos beta in [3]), read by the wall-contact clamp
+// (boundaries/contact/clamp.h wall_distance).
+void pack_ghost_offsets(const WallNormals& wn, std::vector<std::array<float, 4>>& ghost,
+                        std::vector<std::array<float, 4>>& edges);
 
 // Throws SceneError for an unreadable or invalid mesh (key "wall[k].file") or an unknown body.
 WallNormals compute_wall_normals(const Scene& scene, const ParticleSet& particles);

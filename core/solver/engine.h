@@ -262,10 +262,16 @@ class Engine final : public EngineBase {
     if (uses_ghost_offsets(boundary_->prepare_kind()) || s_.wall_mirror_distance) {
       std::vector<Real4> g(n_, Real4{0, 0, 0, 0});
       for (std::size_t i = 0; i < n_ && i < s_.ghost_offset.size(); ++i)
-        g[i] = Real4{s_.ghost_offset[i][0], s_.ghost_offset[i][1], s_.ghost_offset[i][2], 0};
+        g[i] = Real4{s_.ghost_offset[i][0], s_.ghost_offset[i][1], s_.ghost_offset[i][2], s_.ghost_offset[i][3]};
       ghost_.upload(g);
       ghost_by_id_ = std::move(g);  // for restore_state, which brings its own particle order
       s_.ghost_offset.clear();
+      // The convex edges the ghost offsets' w points into (the wall-contact clamp's; clamp.h).
+      if (s_.wall_contact_distance > 0 && !s_.convex_edges.empty()) {
+        std::vector<Real4> e;
+        for (const auto& a : s_.convex_edges) e.push_back(Real4{a[0], a[1], a[2], a[3]});
+        contact_edges_.upload(e);
+      }
     }
     // The module's no-slip velocities for the viscous terms (Marrone ghosts, mDBC
     // no-slip-viscous), when one reads
@@ -372,6 +378,7 @@ class Engine final : public EngineBase {
       if (contact_wall_.size()) {  // the clamp, against the walls the corrector's force pass found
         cor.contact_wall = contact_wall_.data();
         cor.contact_ghost = ghost_.data();
+        cor.contact_edges = contact_edges_.size() ? contact_edges_.data() : nullptr;
         cor.contact_s_min = real(s_.wall_contact_distance);
         cor.contact_depth_max = real(s_.dp);
         cor.contact_count = contact_count_.data();
@@ -793,7 +800,7 @@ class Engine final : public EngineBase {
   void wall_contact(const StepCoefficients& c) {
     if (!contact_count_.size()) return;
     const WallContactPass w{grid(), neighbour_list(), real(s_.wall_contact_distance), real(s_.dp), c.bodies, ghost_.data(),
-                            pos_.data(), vel_rho_.data(),
+                            contact_edges_.size() ? contact_edges_.data() : nullptr, pos_.data(), vel_rho_.data(),
                             vel_rho_prev_.size() ? vel_rho_prev_.data() : nullptr,
                             contact_count_.data()};
     Exec::for_each_lanes(n_, contact_lanes_, w);
@@ -1095,6 +1102,7 @@ class Engine final : public EngineBase {
   ForceFn force_ = nullptr;
   std::unique_ptr<BoundaryModule> boundary_;
   Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_, ghost_, body_force_;
+  Buffer<Exec, Real4> contact_edges_;  // the convex edges of the walls (a few entries; clamp.h)
   Buffer<Exec, Real4> viscous_vel_;  // the boundary module's no-slip velocities (rule viscous_velocity_field)
   Buffer<Exec, real> press_, visc_dt_, nu_, rate_, limits_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_, nl_index_, nl_count_, node_fluid_;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
-#include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -200,9 +199,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
                                                            : 0.0;
   if (has_normals || s.wall_mirror_distance) {  // the ghost offsets, also the distance mirror's wall depths
     const WallNormals wn = compute_wall_normals(scene, particles);
-    s.ghost_offset.resize(particles.size());
-    for (std::size_t i = 0; i < particles.size(); ++i)
-      for (int a = 0; a < 3; ++a) s.ghost_offset[i][a] = float(wn.ghost_offset[i][a]);
+    pack_ghost_offsets(wn, s.ghost_offset, s.convex_edges);
   }
   s.density_band = scene.run.density_band;
   s.max_out_fraction = scene.run.max_out_fraction;

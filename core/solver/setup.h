@@ -76,8 +76,12 @@ struct SolverSetup {
   double shifting_coefficient = -2.0;
   double shifting_free_surface = 0.0;
   // mdbc: x_ghost - x_b per particle (index = particle id; zero for fluid), from
-  // boundaries/normals (CGAL); empty for modules that need no ghost nodes.
-  std::vector<std::array<float, 3>> ghost_offset;
+  // boundaries/normals (CGAL), and in [3] k + 1 where the closest surface point lies on
+  // convex edge k of convex_edges, 0 elsewhere; empty for modules that need no ghost nodes.
+  std::vector<std::array<float, 4>> ghost_offset;
+  // The distinct convex edges of the walls (normals.h rule 5): unit axis (0: a vertex) and
+  // cos beta; the wall-contact clamp's distance there (boundaries/contact/clamp.h).
+  std::vector<std::array<float, 4>> convex_edges;
   int force_body = -1;       // body whose fluid force is measured (a force probe), or -1
   double density_band = 0.3;
   double max_out_fraction = 0.01;

@@ -230,7 +230,8 @@ struct SymplecticCorrector {
   // move) plus its body's displacement over the step, so that no thread reads a position that
   // another thread of this kernel writes.
   const std::int32_t* contact_wall = nullptr;
-  const Real4* contact_ghost = nullptr;  // the walls' ghost offsets g_b
+  const Real4* contact_ghost = nullptr;  // the walls' ghost offsets g_b (w: convex edge k + 1, or 0)
+  const Real4* contact_edges = nullptr;  // the convex edges (clamp.h wall_distance), or null
   real contact_s_min = 0, contact_depth_max = 0;  // m
   std::int32_t* contact_count = nullptr;  // per slot: how often the clamp acted
 
@@ -247,7 +248,8 @@ struct SymplecticCorrector {
       pw.z += c.bodies.delta[b].z;
       v_wall = c.bodies.velocity[b];
     }
-    if (clamp_to_wall(p, v, nullptr, pw, contact_ghost[w], v_wall, contact_s_min, contact_depth_max)) contact_count[i] += 1;
+    if (clamp_to_wall(p, v, nullptr, pw, contact_ghost[w], contact_edges, v_wall, contact_s_min,
+                      contact_depth_max)) contact_count[i] += 1;
   }
 
   BREACH_HD void operator()(int i) const {

@@ -12,15 +12,21 @@
 //  * on Verlet's second velocity level, the same rule;
 //  * the Symplectic route: the corrector's kernel clamps x^(n+1) against the wall that the
 //    force pass handed it (SymplecticCorrector::contact), a body's wall moved by its step.
+// And at a convex edge, the rising gate's lower edge with the normals boundaries/normals
+// computes (2D and 3D): the clamp measures the distance to the gate's faces, not to the plane
+// through the edge with its diagonal normal (ConvexEdge* below).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "boundaries/contact/wall_contact.h"
+#include "boundaries/normals/normals.h"
 #include "core/exec/exec_cpu.h"
 #include "core/neighbours/cell_list.h"
+#include "core/scene/geometry.h"
 #include "core/time/integrators.h"
+#include "tests/support/scene_builders.h"
 
 namespace breach {
 namespace {
@@ -74,8 +80,8 @@ Out run(const std::vector<Probe>& probes, code_t wall_code, Vec3 wall_velocity, 
   bodies.n = 1;
   bodies.velocity[0] = wall_velocity;
   bodies.delta[0] = Vec3{0, 0, 0};
-  WallContactPass pass{cells.view(), NeighbourListView{}, real(0.25 * kDp), real(kDp), bodies, bghost.data(), bpos.data(), bvr.data(),
-                       verlet ? bprev.data() : nullptr, count.data()};
+  WallContactPass pass{cells.view(), NeighbourListView{}, real(0.25 * kDp), real(kDp), bodies, bghost.data(), nullptr,
+                       bpos.data(), bvr.data(), verlet ? bprev.data() : nullptr, count.data()};
   CpuExec::for_each(n, pass);
   Out o{bpos.download(), bvr.download(), bprev.download(), 0};
   CpuExec::ReduceScratch scratch;
@@ -194,6 +200,170 @@ TEST(WallContact, SymplecticCorrectorMovesABodysWallWithItsStep) {
   EXPECT_NEAR(c.vel[1].z, 0.17, 1e-6);
   EXPECT_NEAR(c.pos[0].z, -0.4 * kDp, 1e-7);  // the wall particle itself moved by its body
   EXPECT_EQ(c.count[1], 1);
+}
+
+
+// The rising gate's lower edge. The tank (dp = 10 mm, bed z = 0) and a solid gate
+// 0.30 <= x <= 0.34 that has risen 2 mm: its upstream face is x = 0.30, its underside
+// z = 0.002, and the edge's surface point (0.30, 0.002) belongs to the first-row particle at
+// (0.305, 0.007), whose normal is the bisector (-1, 0, -1)/sqrt2 (normals.h rule 4). s_min
+// = 2.5 mm. Probes (x, z), approaching the gate at (0.5, 0, -0.3) m/s, each tagged by its
+// density so the test finds it after it moved:
+//  A (0.2960, 0.0044): 4 mm in front of the face, just above the edge: untouched. The plane
+//    through the edge with the diagonal normal read 1.13 mm and pushed it 1.37 mm back and
+//    down (session 30's kick);
+//  B (0.2990, 0.0060): 1 mm in front of the face: back to 2.5 mm from it along -x, its
+//    approach along x removed, z and the vertical velocity kept;
+//  C (0.2988, 0.0010): in the wedge below and before the edge, 1.56 mm from it: out along the
+//    same direction to 2.5 mm from the edge;
+//  D (0.3008, 0.0040): 0.8 mm inside the gate through its face: out through the face;
+//  E (0.2970, 0.0500): 3 mm in front of the face, far from the edge: untouched.
+// In 3D the probes sit at y = 0.1, midway between two particle rows along the edge: the
+// nearest edge surface point is 5 mm along the edge from each probe, which the distance to
+// the edge must ignore.
+struct EdgeProbe {
+  double x, z;
+  float tag;
+};
+
+std::vector<Real4> clamp_at_gate_edge(int dim, const std::vector<EdgeProbe>& probes, std::int64_t* contacts) {
+  const double dp = kDp, lift = 0.002, w = dim == 3 ? 0.2 : 0, y = dim == 3 ? 0.1 : 0;
+  Scene s = testing::make_scene(dim, dp, -1, 3);
+  s.walls.push_back(testing::wall(testing::box({0, 0, 0}, {1.5, w, 0.3}), 3, "outside", {"+z"}));
+  s.walls.push_back(testing::wall(testing::box({0.3, 0, 0}, {0.34, w, 0.3}), 1, "solid", {}, "gate"));
+  MotionSegment up;
+  up.velocity = {0, 0, 0.17};
+  s.bodies.push_back({"gate", {up}});
+  const ParticleSet ps = build_particles(s);
+  const WallNormals wn = compute_wall_normals(s, ps);
+  std::vector<std::array<float, 4>> g4, edges4;
+  pack_ghost_offsets(wn, g4, edges4);
+  EXPECT_FALSE(edges4.empty());
+  std::vector<Real4> pos, vr, ghost, edges;
+  for (const auto& e : edges4) edges.push_back(Real4{e[0], e[1], e[2], e[3]});
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!is_boundary(ps.code[i])) continue;
+    const double dz = is_body(ps.code[i]) ? lift : 0.0;  // the gate has risen
+    pos.push_back(Real4{real(ps.position[i][0]), real(ps.position[i][1]), real(ps.position[i][2] + dz),
+                        code_as_real(ps.code[i])});
+    vr.push_back(Real4{0, 0, is_body(ps.code[i]) ? 0.17f : 0.0f, 1000});
+    ghost.push_back(Real4{g4[i][0], g4[i][1], g4[i][2], g4[i][3]});
+  }
+  for (const EdgeProbe& p : probes) {
+    pos.push_back(Real4{real(p.x), real(y), real(p.z), code_as_real(kFluid)});
+    vr.push_back(Real4{0.5f, 0, -0.3f, p.tag});
+    ghost.push_back(Real4{});
+  }
+  DomainSpec d;
+  d.dim = dim;
+  d.min = {-0.05, dim == 3 ? -0.05 : 0.0, -0.05};
+  d.max = {1.55, dim == 3 ? 0.25 : 0.0, 0.35};
+  const std::size_t n = pos.size();
+  Buffer<CpuExec, Real4> bpos, bvr, bghost, tmp;
+  bpos.upload(pos);
+  bvr.upload(vr);
+  bghost.upload(ghost);
+  CellList<CpuExec> cells(d, 2 * std::sqrt(2.0) * dp, n);
+  cells.sort(bpos.data(), n);
+  cells.permute(bpos, tmp);
+  cells.permute(bvr, tmp);
+  cells.permute(bghost, tmp);
+  Buffer<CpuExec, std::int32_t> count(n);
+  CpuExec::fill_bytes(count.data(), 0, count.bytes());
+  BodyKinematics bodies;
+  bodies.n = 1;
+  bodies.velocity[0] = Vec3{0, 0, 0.17f};
+  bodies.delta[0] = Vec3{0, 0, 0};
+  WallContactPass pass{cells.view(), NeighbourListView{}, real(0.25 * dp), real(dp), bodies, bghost.data(), edges.data(),
+                       bpos.data(), bvr.data(), nullptr, count.data()};
+  CpuExec::for_each(n, pass);
+  CpuExec::ReduceScratch scratch;
+  *contacts = CpuExec::reduce_sum(count.data(), std::int64_t(n), scratch);
+  // Each probe's position and velocity, in the order given.
+  const std::vector<Real4> p = bpos.download(), v = bvr.download();
+  std::vector<Real4> out;
+  for (const EdgeProbe& q : probes)
+    for (std::size_t i = 0; i < n; ++i)
+      if (is_fluid(code_of(p[i])) && v[i].w == q.tag) {
+        out.push_back(p[i]);
+        out.push_back(v[i]);
+      }
+  EXPECT_EQ(out.size(), 2 * probes.size());
+  return out;
+}
+
+void check_gate_edge(int dim) {
+  const std::vector<EdgeProbe> probes = {{0.2960, 0.0044, 1001}, {0.2990, 0.0060, 1002}, {0.2988, 0.0010, 1003},
+                                         {0.3008, 0.0040, 1004}, {0.2970, 0.0500, 1005}};
+  std::int64_t contacts = 0;
+  const std::vector<Real4> o = clamp_at_gate_edge(dim, probes, &contacts);
+  ASSERT_EQ(o.size(), 10u);
+  const double y = dim == 3 ? 0.1 : 0;
+  auto pos = [&](int k) { return o[2 * k]; };
+  auto vel = [&](int k) { return o[2 * k + 1]; };
+  // A: untouched.
+  EXPECT_FLOAT_EQ(pos(0).x, real(0.2960));
+  EXPECT_FLOAT_EQ(pos(0).z, real(0.0044));
+  EXPECT_FLOAT_EQ(vel(0).x, 0.5f);
+  // B: 2.5 mm in front of the face, along x only.
+  EXPECT_NEAR(pos(1).x, 0.2975, 2e-7);
+  EXPECT_NEAR(pos(1).z, 0.0060, 2e-7);
+  EXPECT_NEAR(vel(1).x, 0.0, 1e-6);
+  EXPECT_NEAR(vel(1).z, -0.3, 1e-6);
+  // C: 2.5 mm from the edge, on the line it came along.
+  const double cx = 0.2988 - 0.30, cz = 0.0010 - 0.002, cl = std::hypot(cx, cz);
+  EXPECT_NEAR(pos(2).x, 0.30 + 0.0025 * cx / cl, 2e-7);
+  EXPECT_NEAR(pos(2).z, 0.002 + 0.0025 * cz / cl, 2e-7);
+  // D: out through the face.
+  EXPECT_NEAR(pos(3).x, 0.2975, 2e-7);
+  EXPECT_NEAR(pos(3).z, 0.0040, 2e-7);
+  // E: untouched.
+  EXPECT_FLOAT_EQ(pos(4).x, real(0.2970));
+  for (int k = 0; k < 5; ++k) EXPECT_FLOAT_EQ(pos(k).y, real(y)) << "probe " << k;
+  EXPECT_EQ(contacts, 3);
+}
+
+TEST(WallContact, ConvexEdgeMeasuresTheFaces2D) { check_gate_edge(2); }
+TEST(WallContact, ConvexEdgeMeasuresTheFaces3D) { check_gate_edge(3); }
+
+// The normals mark the gate's lower and top corners as convex edges, never the tank's
+// concave corners, and the packed table holds few edges (one per distinct axis and angle).
+TEST(WallContact, ConvexEdgesAreTheGatesCornersOnly) {
+  for (int dim : {2, 3}) {
+    Scene s = testing::make_scene(dim, kDp, -1, 3);
+    const double w = dim == 3 ? 0.2 : 0;
+    s.walls.push_back(testing::wall(testing::box({0, 0, 0}, {1.5, w, 0.3}), 3, "outside", {"+z"}));
+    s.walls.push_back(testing::wall(testing::box({0.3, 0, 0}, {0.34, w, 0.3}), 1, "solid", {}, "gate"));
+    MotionSegment up;
+    up.velocity = {0, 0, 0.17};
+    s.bodies.push_back({"gate", {up}});
+    const ParticleSet ps = build_particles(s);
+    NormalsReport r;
+    const WallNormals wn = compute_wall_normals(s, ps, r);
+    std::size_t marked = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (!wn.convex_edge[i]) continue;
+      ++marked;
+      EXPECT_TRUE(is_body(ps.code[i])) << "a tank particle marked convex at " << ps.position[i][0] << ", "
+                                       << ps.position[i][2];
+      const bool vertex = wn.edge_axis[i][0] == 0 && wn.edge_axis[i][1] == 0 && wn.edge_axis[i][2] == 0;
+      EXPECT_NEAR(wn.edge_cos[i], vertex ? 1 / std::sqrt(3.0) : 1 / std::sqrt(2.0), 1e-9);
+      EXPECT_TRUE(!vertex || dim == 3);
+      if (dim == 3 && ps.position[i][1] > 0.03 && ps.position[i][1] < 0.17) {  // along y, away from the side walls
+        EXPECT_NEAR(std::fabs(wn.edge_axis[i][1]), 1.0, 1e-9);
+      }
+    }
+    EXPECT_EQ(marked, r.convex_edge);
+    // 2D: the gate's four corners, two particles each (the first row's and the second's on the
+    // diagonal). 3D: its four edges along y, 20 x 2 particles each, plus the edges where its
+    // faces meet its ends against the side walls (wetted: they open as the gate rises).
+    if (dim == 2) EXPECT_EQ(marked, 8u);
+    else EXPECT_GE(marked, 160u);
+    std::vector<std::array<float, 4>> g4, e4;
+    pack_ghost_offsets(wn, g4, e4);
+    // 2D: the axis y at 45 degrees. 3D: the axes x, y and z, and the vertices (1/sqrt3).
+    EXPECT_EQ(e4.size(), dim == 2 ? 1u : 4u);
+  }
 }
 
 }  // namespace

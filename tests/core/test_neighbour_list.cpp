@@ -287,15 +287,26 @@ TEST(StepOverlap, RunsAreBitwiseTheStepWithoutOverlap) {
 }
 
 // run.step_overlap = "auto" stops queueing once more than one queued pass in 32 was redone
-// (Engine::overlap_pays): behind mDBC walls in the 3D water gate, the wall-contact clamp's
-// pushes void a fifth of the passes "on" queues. The run stays bit for bit the run without.
+// (Engine::overlap_pays). The list's forecast (the drift at the last read plus two steps of
+// the last step's reach) cannot see a body's imposed velocity jump: the 2D water gate's
+// plate, moved at 3 m/s and stopped every other 0.3 ms, voids a fifth of the passes "on"
+// queues (127 queued, 30 redone in 250 steps at dp = 10 mm). Until session 31 the wall-contact
+// clamp's kicks at the 3D gate's lower edge did the same (50 of 221 behind mDBC walls); with
+// the clamp measuring the faces there (boundaries/contact/clamp.h) they redo 3 of 222. The
+// run stays bit for bit the run without.
 TEST(StepOverlap, AutoStopsWhereQueuedPassesAreRedone) {
-  std::vector<std::string> sets = {"run.dp=0.02", "output.snapshot_interval=0", "run.neighbour_list=on",
-                                   "physics.integrator=symplectic", "physics.boundary=mdbc"};
+  std::vector<std::string> sets = {"run.dp=0.01", "output.snapshot_interval=0", "run.neighbour_list=on",
+                                   "physics.integrator=symplectic"};
+  for (int k = 0; k < 200; ++k) {
+    const std::string m = "body.0.motion." + std::to_string(k) + ".";
+    sets.push_back(m + "start=" + std::to_string(k * 0.0003));
+    sets.push_back(m + "stop=" + std::to_string((k + 1) * 0.0003));
+    sets.push_back(m + (k % 2 == 0 ? "velocity=[0,0,3.0]" : "velocity=[0,0,0.0]"));
+  }
   auto engine_with = [&](const char* mode) {
     std::vector<std::string> v = sets;
     v.push_back(std::string("run.step_overlap=") + mode);
-    const Scene sc = read_scene(testing::case_path("gate3d_water.toml"), v);
+    const Scene sc = read_scene(testing::case_path("gate2d_water.toml"), v);
     const ParticleSet ps = build_particles(sc);
     return make_engine("cpu", make_setup(sc, ps), ps);
   };
