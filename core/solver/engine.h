@@ -683,9 +683,10 @@ class Engine final : public EngineBase {
   // (after the first 32) has been redone, and from then on for the rest of the run. A redone
   // pass costs a module pass and a force pass (100-300 us on an H100 at 0.1-0.3 M particles),
   // the overlap saves 4-10 us a step, so it pays below a miss rate of about 3 %. The list's
-  // drift test cannot foresee the wall-contact clamp's pushes (up to one dp in a step): in
-  // the 3D water gate behind mDBC walls at dp = 10 mm, 54 of 353 queued passes were redone
-  // (session 30; the DualSPHysics case behind mDBC walls gains, the water gate lost 1.5 %).
+  // drift test cannot foresee a jump in a body's imposed velocity, nor a push the step does
+  // not integrate: in session 30 the wall-contact clamp's kicks at the 3D water gate's lower
+  // edge (behind mDBC walls, dp = 10 mm) voided 54 of 353 queued passes, and the gate lost
+  // 1.5 % with "on"; since session 31 the clamp measures the faces there and 4 of 350 are.
   bool overlap_pays() const {
     return !s_.step_overlap_adaptive || overlapped_steps_ < 32 || 32 * overlap_misses_ <= overlapped_steps_;
   }

@@ -19,6 +19,9 @@
 #include <tuple>
 #include <vector>
 
+#include "core/scene/geometry.h"
+#include "core/solver/engine_base.h"
+#include "core/solver/setup.h"
 #include "tests/support/run_helpers.h"
 
 namespace breach {
@@ -321,6 +324,81 @@ INSTANTIATE_TEST_SUITE_P(Gel, RheologyStability,
                            return std::get<0>(info.param).name + "_" + std::get<1>(info.param) + "_" +
                                   std::get<2>(info.param);
                          });
+
+
+// The wall-contact clamp at the rising gate's lower edge (boundaries/contact/clamp.h): the 3D
+// water gate behind mDBC and ghost walls, dp = 20 mm, 250 Symplectic steps from the start, a
+// snapshot after every step. A fluid particle that moved further in a step than its velocity
+// carries it (1.5 max(|v_n|, |v_n+1|) dt, plus 0.02 dp) was pushed by the clamp; each such
+// push must be one the geometry calls for: at the step's start the particle lay within
+// s_min (0.25 dp) of a wall surface, plus what its velocity carried it, and it ends no
+// closer to the surfaces than s_min less 0.02 dp. The true distance is computed here from the
+// scene's boxes: the channel's closed faces and the gate's box, risen 0.17 t. Against the
+// plane through the edge with its diagonal normal (before session 31) the clamp pushed
+// particles that lay 0.4 dp in front of the gate's face (session 30, at dp = 10 mm).
+double gate_scene_distance(const Scene& sc, double t, const Real4& p) {
+  const WallBlock& tank = sc.walls[0];
+  const WallBlock& gate = sc.walls[1];
+  const double x = p.x, y = p.y, z = p.z;
+  double d = std::min({x - tank.shape.min[0], tank.shape.max[0] - x, y - tank.shape.min[1], tank.shape.max[1] - y,
+                       z - tank.shape.min[2]});  // the open top is no surface
+  const double lift = sc.bodies[0].motion[0].velocity[2] * t;
+  const double lo[3] = {gate.shape.min[0], gate.shape.min[1], gate.shape.min[2] + lift};
+  const double hi[3] = {gate.shape.max[0], gate.shape.max[1], gate.shape.max[2] + lift};
+  const double q[3] = {x, y, z};
+  double out2 = 0, in = 1e9;
+  for (int a = 0; a < 3; ++a) {
+    const double below = lo[a] - q[a], above = q[a] - hi[a];
+    if (below > 0) out2 += below * below;
+    if (above > 0) out2 += above * above;
+    in = std::min(in, std::min(q[a] - lo[a], hi[a] - q[a]));
+  }
+  const double to_gate = out2 > 0 ? std::sqrt(out2) : -in;
+  return std::min(d, to_gate);
+}
+
+TEST(WallContact, GateEdgePushesOnlyWhereTheGeometrySays) {
+  const double dp = 0.02, s_min = 0.25 * dp, tol = 0.02 * dp;
+  for (const char* module : {"mdbc", "ghost"}) {
+    const Scene sc = read_scene(testing::case_path("gate3d_water.toml"),
+                                {"run.dp=0.02", "output.snapshot_interval=0", std::string("physics.boundary=") + module});
+    const ParticleSet ps = build_particles(sc);
+    auto e = make_engine("cpu", make_setup(sc, ps), ps);
+    HostSnapshot a = e->snapshot();
+    long pushes = 0;
+    double farthest_before = 0, closest_after = 1e9;
+    for (int k = 0; k < 250; ++k) {
+      e->step();
+      HostSnapshot b = e->snapshot();
+      const double dt = b.time - a.time;
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        if (b.code[i] != kFluid) continue;
+        const Real4 &x0 = a.position[i], &x1 = b.position[i];
+        const Real4 &v0 = a.velocity_density[i], &v1 = b.velocity_density[i];
+        const double moved = std::sqrt(double(x1.x - x0.x) * (x1.x - x0.x) + double(x1.y - x0.y) * (x1.y - x0.y) +
+                                       double(x1.z - x0.z) * (x1.z - x0.z));
+        const double carried = 1.5 * dt *
+                               std::max(std::sqrt(double(v0.x) * v0.x + double(v0.y) * v0.y + double(v0.z) * v0.z),
+                                        std::sqrt(double(v1.x) * v1.x + double(v1.y) * v1.y + double(v1.z) * v1.z));
+        if (moved <= carried + tol) continue;
+        ++pushes;
+        const double before = gate_scene_distance(sc, a.time, x0) - carried;
+        const double after = gate_scene_distance(sc, b.time, x1);
+        farthest_before = std::max(farthest_before, before);
+        closest_after = std::min(closest_after, after);
+        EXPECT_LT(before, s_min + tol) << module << ": particle " << i << " at (" << x0.x << ", " << x0.y << ", "
+                                       << x0.z << ") t = " << a.time << " pushed to (" << x1.x << ", " << x1.y << ", "
+                                       << x1.z << ")";
+        EXPECT_GT(after, s_min - tol) << module << ": particle " << i << " pushed to (" << x1.x << ", " << x1.y << ", "
+                                      << x1.z << ") t = " << b.time;
+      }
+      a = std::move(b);
+    }
+    std::printf("%s: %ld pushes beyond the velocity's reach; before them at most %.3f dp from a wall (less the "
+                "reach), after them at least %.3f dp; %lld wall contacts\n",
+                module, pushes, farthest_before / dp, closest_after / dp, static_cast<long long>(e->wall_contacts()));
+  }
+}
 
 }  // namespace
 }  // namespace breach
