@@ -6,9 +6,9 @@
 #  2. `breach bench`, two rounds, the rows behind mDBC and ghost walls with run.step_overlap
 #     "on" and "off" (the water gate lost with "on" in session 30, when the clamp's kicks voided
 #     its queued passes);
-#  3. the whole-run CPU-GPU gate comparison (CpuGpuRun.*);
-#  4. the 3D water gate behind mDBC walls at the scene's dp, whole run, default settings
-#     ("auto"): its summary's queued and redone passes.
+#  3. the 3D water gate behind mDBC walls at the scene's dp, whole run, default settings
+#     ("auto"): its summary's queued and redone passes;
+#  4. the whole-run CPU-GPU gate comparison (CpuGpuRun.*), last: minutes of host CPU.
 set -uo pipefail
 rm -rf .device-carry && tar xzf .device-carry-packed/carry.tgz
 export LD_LIBRARY_PATH=$PWD/.device-carry/lib BREACH_SOURCE_DIR=$PWD
@@ -28,12 +28,12 @@ for r in 1 2; do
   done
 done
 cp -r /tmp/ab $R/
-snap; echo "== t=$SECONDS whole-run CPU-GPU gate"
-timeout 300 $B/breach_gpu_tests --gtest_filter='CpuGpuRun.*' > $R/gpu_whole.log 2>&1
-echo "whole-run rc=$?"; grep -E "^\[  (PASSED|FAILED)|tests ran|front|Failure" $R/gpu_whole.log | head -n 20
 snap; echo "== t=$SECONDS water gate, mDBC, whole run"
 timeout 200 $B/breach run cases/gate3d_water.toml --backend cuda --set physics.boundary=mdbc \
   --set output.snapshot_interval=0 --out /tmp/wg > $R/water_gate_mdbc.log 2>&1
 echo "water gate rc=$? $(grep -oE '"(wall_seconds|steps|particle_steps_per_second|queued|redone|wall_contacts)": [0-9.e+]*' /tmp/wg/summary.json | tr '\n' ' ')"
 cp /tmp/wg/summary.json $R/water_gate_mdbc_summary.json
+snap; echo "== t=$SECONDS whole-run CPU-GPU gate"
+timeout 200 $B/breach_gpu_tests --gtest_filter='CpuGpuRun.*' > $R/gpu_whole.log 2>&1
+echo "whole-run rc=$?"; grep -E "^\[  (PASSED|FAILED)|tests ran|front|Failure" $R/gpu_whole.log | head -n 20
 snap; echo "== t=$SECONDS done"
