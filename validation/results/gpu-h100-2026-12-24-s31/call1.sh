@@ -6,7 +6,7 @@
 #  2. `breach bench`, two rounds, the rows behind mDBC and ghost walls with run.step_overlap
 #     "on" and "off" (the water gate lost with "on" in session 30, when the clamp's kicks voided
 #     its queued passes);
-#  3. the 3D water gate behind mDBC walls at the scene's dp, whole run, default settings
+#  3. the 3D water gate behind mDBC walls at dp = 4 mm (the main job on a GPU), whole run, default settings
 #     ("auto"): its summary's queued and redone passes;
 #  4. the whole-run CPU-GPU gate comparison (CpuGpuRun.*), last: minutes of host CPU.
 set -uo pipefail
@@ -29,7 +29,7 @@ for r in 1 2; do
 done
 cp -r /tmp/ab $R/
 snap; echo "== t=$SECONDS water gate, mDBC, whole run"
-timeout 200 $B/breach run cases/gate3d_water.toml --backend cuda --set physics.boundary=mdbc \
+timeout 200 $B/breach run cases/gate3d_water.toml --backend cuda --set run.dp=0.004 --set physics.boundary=mdbc \
   --set output.snapshot_interval=0 --out /tmp/wg > $R/water_gate_mdbc.log 2>&1
 echo "water gate rc=$? $(grep -oE '"(wall_seconds|steps|particle_steps_per_second|queued|redone|wall_contacts)": [0-9.e+]*' /tmp/wg/summary.json | tr '\n' ' ')"
 cp /tmp/wg/summary.json $R/water_gate_mdbc_summary.json
