@@ -43,6 +43,37 @@ struct Out {
   std::int64_t contacts = 0;
 };
 
+// The clamp's own pass (WallContactPass) once over the particles given (dp = kDp), after the
+// cell sort; the body (code kBodyBase) moves at wall_velocity. Returned in the sorted order.
+Out clamp_pass(const DomainSpec& d, double support, const std::vector<Real4>& pos, const std::vector<Real4>& vr,
+               const std::vector<Real4>& ghost, const Real4* edges, Vec3 wall_velocity, bool verlet) {
+  const std::size_t n = pos.size();
+  Buffer<CpuExec, Real4> bpos, bvr, bprev, bghost, tmp;
+  bpos.upload(pos);
+  bvr.upload(vr);
+  bprev.upload(vr);
+  bghost.upload(ghost);
+  CellList<CpuExec> cells(d, support, n);
+  cells.sort(bpos.data(), n);
+  cells.permute(bpos, tmp);
+  cells.permute(bvr, tmp);
+  cells.permute(bprev, tmp);
+  cells.permute(bghost, tmp);
+  Buffer<CpuExec, std::int32_t> count(n);
+  CpuExec::fill_bytes(count.data(), 0, count.bytes());
+  BodyKinematics bodies;
+  bodies.n = 1;
+  bodies.velocity[0] = wall_velocity;
+  bodies.delta[0] = Vec3{0, 0, 0};
+  WallContactPass pass{cells.view(), NeighbourListView{}, real(0.25 * kDp), real(kDp), bodies, bghost.data(), edges,
+                       bpos.data(), bvr.data(), verlet ? bprev.data() : nullptr, count.data()};
+  CpuExec::for_each(n, pass);
+  Out o{bpos.download(), bvr.download(), bprev.download(), 0};
+  CpuExec::ReduceScratch scratch;
+  o.contacts = CpuExec::reduce_sum(count.data(), std::int64_t(n), scratch);
+  return o;
+}
+
 Out run(const std::vector<Probe>& probes, code_t wall_code, Vec3 wall_velocity, bool verlet = false) {
   const double h = std::sqrt(2.0) * kDp;
   DomainSpec d;
@@ -62,31 +93,7 @@ Out run(const std::vector<Probe>& probes, code_t wall_code, Vec3 wall_velocity, 
     vr.push_back(Real4{p.v.x, 0, p.v.z, 1000});
     ghost.push_back(Real4{0, 0, 0, 0});
   }
-  const std::size_t n = pos.size();
-  Buffer<CpuExec, Real4> bpos, bvr, bprev, bghost, tmp;
-  bpos.upload(pos);
-  bvr.upload(vr);
-  bprev.upload(vr);
-  bghost.upload(ghost);
-  CellList<CpuExec> cells(d, 2 * h, n);
-  cells.sort(bpos.data(), n);
-  cells.permute(bpos, tmp);
-  cells.permute(bvr, tmp);
-  cells.permute(bprev, tmp);
-  cells.permute(bghost, tmp);
-  Buffer<CpuExec, std::int32_t> count(n);
-  CpuExec::fill_bytes(count.data(), 0, count.bytes());
-  BodyKinematics bodies;
-  bodies.n = 1;
-  bodies.velocity[0] = wall_velocity;
-  bodies.delta[0] = Vec3{0, 0, 0};
-  WallContactPass pass{cells.view(), NeighbourListView{}, real(0.25 * kDp), real(kDp), bodies, bghost.data(), nullptr,
-                       bpos.data(), bvr.data(), verlet ? bprev.data() : nullptr, count.data()};
-  CpuExec::for_each(n, pass);
-  Out o{bpos.download(), bvr.download(), bprev.download(), 0};
-  CpuExec::ReduceScratch scratch;
-  o.contacts = CpuExec::reduce_sum(count.data(), std::int64_t(n), scratch);
-  return o;
+  return clamp_pass(d, 2 * h, pos, vr, ghost, nullptr, wall_velocity, verlet);
 }
 
 // The fluid particle placed at x (the clamp moves along the bed's normal, z, only).
@@ -221,19 +228,27 @@ TEST(WallContact, SymplecticCorrectorMovesABodysWallWithItsStep) {
 // In 3D the probes sit at y = 0.1, midway between two particle rows along the edge: the
 // nearest edge surface point is 5 mm along the edge from each probe, which the distance to
 // the edge must ignore.
+// The tank (3 layers, open top) and the solid gate 0.30 <= x <= 0.34 rising at 0.17 m/s
+// (its underside wetted from the start), dp = kDp; 3D: 0.2 m wide.
+Scene rising_gate_scene(int dim) {
+  Scene s = testing::make_scene(dim, kDp, -1, 3);
+  const double w = dim == 3 ? 0.2 : 0;
+  s.walls.push_back(testing::wall(testing::box({0, 0, 0}, {1.5, w, 0.3}), 3, "outside", {"+z"}));
+  s.walls.push_back(testing::wall(testing::box({0.3, 0, 0}, {0.34, w, 0.3}), 1, "solid", {}, "gate"));
+  MotionSegment up;
+  up.velocity = {0, 0, 0.17};
+  s.bodies.push_back({"gate", {up}});
+  return s;
+}
+
 struct EdgeProbe {
   double x, z;
   float tag;
 };
 
 std::vector<Real4> clamp_at_gate_edge(int dim, const std::vector<EdgeProbe>& probes, std::int64_t* contacts) {
-  const double dp = kDp, lift = 0.002, w = dim == 3 ? 0.2 : 0, y = dim == 3 ? 0.1 : 0;
-  Scene s = testing::make_scene(dim, dp, -1, 3);
-  s.walls.push_back(testing::wall(testing::box({0, 0, 0}, {1.5, w, 0.3}), 3, "outside", {"+z"}));
-  s.walls.push_back(testing::wall(testing::box({0.3, 0, 0}, {0.34, w, 0.3}), 1, "solid", {}, "gate"));
-  MotionSegment up;
-  up.velocity = {0, 0, 0.17};
-  s.bodies.push_back({"gate", {up}});
+  const double dp = kDp, lift = 0.002, y = dim == 3 ? 0.1 : 0;
+  const Scene s = rising_gate_scene(dim);
   const ParticleSet ps = build_particles(s);
   const WallNormals wn = compute_wall_normals(s, ps);
   std::vector<std::array<float, 4>> g4, edges4;
@@ -258,35 +273,15 @@ std::vector<Real4> clamp_at_gate_edge(int dim, const std::vector<EdgeProbe>& pro
   d.dim = dim;
   d.min = {-0.05, dim == 3 ? -0.05 : 0.0, -0.05};
   d.max = {1.55, dim == 3 ? 0.25 : 0.0, 0.35};
-  const std::size_t n = pos.size();
-  Buffer<CpuExec, Real4> bpos, bvr, bghost, tmp;
-  bpos.upload(pos);
-  bvr.upload(vr);
-  bghost.upload(ghost);
-  CellList<CpuExec> cells(d, 2 * std::sqrt(2.0) * dp, n);
-  cells.sort(bpos.data(), n);
-  cells.permute(bpos, tmp);
-  cells.permute(bvr, tmp);
-  cells.permute(bghost, tmp);
-  Buffer<CpuExec, std::int32_t> count(n);
-  CpuExec::fill_bytes(count.data(), 0, count.bytes());
-  BodyKinematics bodies;
-  bodies.n = 1;
-  bodies.velocity[0] = Vec3{0, 0, 0.17f};
-  bodies.delta[0] = Vec3{0, 0, 0};
-  WallContactPass pass{cells.view(), NeighbourListView{}, real(0.25 * dp), real(dp), bodies, bghost.data(), edges.data(),
-                       bpos.data(), bvr.data(), nullptr, count.data()};
-  CpuExec::for_each(n, pass);
-  CpuExec::ReduceScratch scratch;
-  *contacts = CpuExec::reduce_sum(count.data(), std::int64_t(n), scratch);
+  const Out o = clamp_pass(d, 2 * std::sqrt(2.0) * dp, pos, vr, ghost, edges.data(), Vec3{0, 0, 0.17f}, false);
+  *contacts = o.contacts;
   // Each probe's position and velocity, in the order given.
-  const std::vector<Real4> p = bpos.download(), v = bvr.download();
   std::vector<Real4> out;
   for (const EdgeProbe& q : probes)
-    for (std::size_t i = 0; i < n; ++i)
-      if (is_fluid(code_of(p[i])) && v[i].w == q.tag) {
-        out.push_back(p[i]);
-        out.push_back(v[i]);
+    for (std::size_t i = 0; i < o.pos.size(); ++i)
+      if (is_fluid(code_of(o.pos[i])) && o.vel[i].w == q.tag) {
+        out.push_back(o.pos[i]);
+        out.push_back(o.vel[i]);
       }
   EXPECT_EQ(out.size(), 2 * probes.size());
   return out;
@@ -330,13 +325,7 @@ TEST(WallContact, ConvexEdgeMeasuresTheFaces3D) { check_gate_edge(3); }
 // concave corners, and the packed table holds few edges (one per distinct axis and angle).
 TEST(WallContact, ConvexEdgesAreTheGatesCornersOnly) {
   for (int dim : {2, 3}) {
-    Scene s = testing::make_scene(dim, kDp, -1, 3);
-    const double w = dim == 3 ? 0.2 : 0;
-    s.walls.push_back(testing::wall(testing::box({0, 0, 0}, {1.5, w, 0.3}), 3, "outside", {"+z"}));
-    s.walls.push_back(testing::wall(testing::box({0.3, 0, 0}, {0.34, w, 0.3}), 1, "solid", {}, "gate"));
-    MotionSegment up;
-    up.velocity = {0, 0, 0.17};
-    s.bodies.push_back({"gate", {up}});
+    const Scene s = rising_gate_scene(dim);
     const ParticleSet ps = build_particles(s);
     NormalsReport r;
     const WallNormals wn = compute_wall_normals(s, ps, r);
