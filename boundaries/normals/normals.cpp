@@ -201,22 +201,39 @@ std::vector<Aabb> box_material(const WallBlock& w, const OpenFaces& o, double t,
   return out;
 }
 
-// Whether a contact between walls of codes a and b can open during the run: they belong to
-// different rigid groups and one of them moves. The rising gate's underside and the bed
-// under it separate at once; the strips of the tank's side walls that the gate slides along
-// are uncovered as its lower edge passes. Such surfaces are wetted from the start (their
-// ghost nodes lie in the other block until the gap opens, where mDBC's submerged check
-// leaves the particle a plain wall particle).
-bool separates(const Scene& scene, code_t a, code_t b, const Vec3d& /*n*/) {
-  if (a == b) return false;
-  for (code_t c : {a, b}) {
-    if (c < kBodyBase) continue;
-    const std::size_t i = static_cast<std::size_t>(c - kBodyBase);
-    if (i >= scene.bodies.size()) continue;
-    for (const MotionSegment& m : scene.bodies[i].motion)
-      if (m.velocity[0] != 0 || m.velocity[1] != 0 || m.velocity[2] != 0) return true;
-  }
+// Whether a contact between walls of codes a and b can open during the run, for the face of
+// block a with fluid normal n that touches block b: they belong to different rigid groups
+// and one of them moves, except where a moves and b does not and a's every velocity is
+// tangential to n: then b's material slides along a's face and keeps it covered (the rising
+// gate's sides against the tank's side walls). The rising gate's underside and the bed under
+// it separate at once; the strips of the tank's side walls that the gate slides along are
+// uncovered as its lower edge passes. Such surfaces are wetted from the start (their ghost
+// nodes lie in the other block until the gap opens, where mDBC's submerged check leaves the
+// particle a plain wall particle). Before session 31 the gate's sides were kept as well: they
+// made its upstream face's outer columns convex edges and vertices against a face no fluid
+// reaches, whose cone put the wall-contact clamp's distance 3 mm off for fluid 1.7 mm from
+// the gate's lower edge next to a side wall.
+bool moves(const Scene& scene, code_t c) {
+  if (c < kBodyBase) return false;
+  const std::size_t i = static_cast<std::size_t>(c - kBodyBase);
+  if (i >= scene.bodies.size()) return false;
+  for (const MotionSegment& m : scene.bodies[i].motion)
+    if (m.velocity[0] != 0 || m.velocity[1] != 0 || m.velocity[2] != 0) return true;
   return false;
+}
+
+bool separates(const Scene& scene, code_t a, code_t b, const Vec3d& n) {
+  if (a == b) return false;
+  if (!moves(scene, a) && !moves(scene, b)) return false;
+  if (moves(scene, a) && !moves(scene, b)) {
+    bool tangential = true;
+    for (const MotionSegment& m : scene.bodies[static_cast<std::size_t>(a - kBodyBase)].motion) {
+      const double along = m.velocity[0] * n[0] + m.velocity[1] * n[1] + m.velocity[2] * n[2];
+      tangential = tangential && std::abs(along) <= 1e-12 * (norm(m.velocity) + 1e-300);
+    }
+    if (tangential) return false;
+  }
+  return true;
 }
 
 struct Block {

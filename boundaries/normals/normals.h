@@ -21,7 +21,9 @@
 // Contacts. A part of a block's surface that touches the wall material of ANOTHER block is
 // removed, unless the contact can open during the run (different rigid groups, one of them
 // moving): two touching fixed blocks are removed; the rising gate's underside, the bed under
-// it and the side-wall strips it slides along are kept (wetted from the start). The test is: the point pushed 1e-6 dp off the surface toward the fluid lies in the
+// it and the side-wall strips it slides along are kept (wetted from the start). A moving
+// block's face that a fixed block covers while the motion is tangential to it stays covered
+// and is removed (the gate's sides against the side walls). The test is: the point pushed 1e-6 dp off the surface toward the fluid lies in the
 // other block's wall material (box "outside": the shell of thickness layers*dp outside the
 // box, not beyond an open face; "inside": slabs of that thickness inside the closed faces;
 // "solid": the box; meshes likewise with the inside test and the distance). Box faces are

@@ -686,7 +686,7 @@ class Engine final : public EngineBase {
   // drift test cannot foresee a jump in a body's imposed velocity, nor a push the step does
   // not integrate: in session 30 the wall-contact clamp's kicks at the 3D water gate's lower
   // edge (behind mDBC walls, dp = 10 mm) voided 54 of 353 queued passes, and the gate lost
-  // 1.5 % with "on"; since session 31 the clamp measures the faces there and 4 of 350 are.
+  // 1.5 % with "on"; since session 31 the clamp measures the faces there and 4 of 353 are.
   bool overlap_pays() const {
     return !s_.step_overlap_adaptive || overlapped_steps_ < 32 || 32 * overlap_misses_ <= overlapped_steps_;
   }

@@ -281,7 +281,8 @@ TEST(WallNormals, GateLowerEdge2D) { check_gate(2); }
 
 // A rising gate (velocity along the underside's normal): the underside and the bed under
 // it are wetted from the start, since the gap opens as the gate rises; so are (3D) the
-// side-wall strips it slides along, which its lower edge uncovers.
+// side-wall strips it slides along, which its lower edge uncovers, but not the gate's own
+// sides, which the side walls keep covered.
 TEST(WallNormals, RisingGateUndersideIsWetted) {
   for (int dim : {2, 3}) {
     Scene s = gate_scene(dim);
@@ -299,12 +300,20 @@ TEST(WallNormals, RisingGateUndersideIsWetted) {
     expect_vec(wn.normal[bed], {0, 0, 1}, 1e-9, "bed under the gate");
     // The gate's lower edge: equidistant from the upstream face and the underside.
     expect_vec(wn.normal[find(ps, {0.305, y, 0.005})], {-kS2, 0, -kS2}, 1e-9, "gate lower edge");
-    if (dim == 3) {  // a gate particle against the side wall, and the side wall behind it
+    if (dim == 3) {
+      // A gate particle against the side wall: the gate slides along the side wall, which keeps
+      // the gate's side covered (no surface there), so the particle faces the fluid through
+      // the upstream face. The side wall behind it is uncovered as the gate rises: wetted.
       const long side = find(ps, {0.315, 0.005, 0.155}), tank = find(ps, {0.315, -0.005, 0.155});
       ASSERT_GE(side, 0);
       ASSERT_GE(tank, 0);
-      expect_vec(wn.normal[side], {0, -1, 0}, 1e-9, "gate side");
+      expect_vec(wn.normal[side], {-1, 0, 0}, 1e-9, "gate particle against the side wall");
       expect_vec(wn.normal[tank], {0, 1, 0}, 1e-9, "side wall behind the gate");
+      for (std::size_t i = 0; i < ps.size(); ++i)  // no gate normal points into a side wall
+        if (is_body(ps.code[i])) {
+          EXPECT_NEAR(wn.normal[i][1], 0.0, 1e-12) << "gate particle " << i << " at " << ps.position[i][0] << ", "
+                                          << ps.position[i][1] << ", " << ps.position[i][2];
+        }
     }
   }
 }

@@ -335,23 +335,19 @@ TEST(WallContact, ConvexEdgesAreTheGatesCornersOnly) {
       ++marked;
       EXPECT_TRUE(is_body(ps.code[i])) << "a tank particle marked convex at " << ps.position[i][0] << ", "
                                        << ps.position[i][2];
-      const bool vertex = wn.edge_axis[i][0] == 0 && wn.edge_axis[i][1] == 0 && wn.edge_axis[i][2] == 0;
-      EXPECT_NEAR(wn.edge_cos[i], vertex ? 1 / std::sqrt(3.0) : 1 / std::sqrt(2.0), 1e-9);
-      EXPECT_TRUE(!vertex || dim == 3);
-      if (dim == 3 && ps.position[i][1] > 0.03 && ps.position[i][1] < 0.17) {  // along y, away from the side walls
-        EXPECT_NEAR(std::fabs(wn.edge_axis[i][1]), 1.0, 1e-9);
-      }
+      EXPECT_NEAR(wn.edge_cos[i], 1 / std::sqrt(2.0), 1e-9);
+      EXPECT_NEAR(std::fabs(wn.edge_axis[i][1]), 1.0, 1e-9);
     }
     EXPECT_EQ(marked, r.convex_edge);
-    // 2D: the gate's four corners, two particles each (the first row's and the second's on the
-    // diagonal). 3D: its four edges along y, 20 x 2 particles each, plus the edges where its
-    // faces meet its ends against the side walls (wetted: they open as the gate rises).
-    if (dim == 2) EXPECT_EQ(marked, 8u);
-    else EXPECT_GE(marked, 160u);
+    // The gate's four corners (its edges along y in 3D), two particles each across the edge
+    // (the first row's and the second's on the diagonal), 20 rows along y in 3D. Its sides
+    // against the side walls are no surface (they stay covered as it slides), so it has no
+    // vertices and no edges along x or z.
+    EXPECT_EQ(marked, dim == 2 ? 8u : 160u);
     std::vector<std::array<float, 4>> g4, e4;
     pack_ghost_offsets(wn, g4, e4);
-    // 2D: the axis y at 45 degrees. 3D: the axes x, y and z, and the vertices (1/sqrt3).
-    EXPECT_EQ(e4.size(), dim == 2 ? 1u : 4u);
+    // One edge: the axis y at 45 degrees.
+    EXPECT_EQ(e4.size(), 1u);
   }
 }
 

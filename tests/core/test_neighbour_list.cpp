@@ -292,7 +292,7 @@ TEST(StepOverlap, RunsAreBitwiseTheStepWithoutOverlap) {
 // plate, moved at 3 m/s and stopped every other 0.3 ms, voids a fifth of the passes "on"
 // queues (127 queued, 30 redone in 250 steps at dp = 10 mm). Until session 31 the wall-contact
 // clamp's kicks at the 3D gate's lower edge did the same (50 of 221 behind mDBC walls); with
-// the clamp measuring the faces there (boundaries/contact/clamp.h) they redo 3 of 222. The
+// the clamp measuring the faces there (boundaries/contact/clamp.h) they redo 3 of 225. The
 // run stays bit for bit the run without.
 TEST(StepOverlap, AutoStopsWhereQueuedPassesAreRedone) {
   std::vector<std::string> sets = {"run.dp=0.01", "output.snapshot_interval=0", "run.neighbour_list=on",
