@@ -11,7 +11,7 @@
 # auto, default auto), DP (default 0.004 m, the paper's; the CPU affords 0.02 in 3 s of
 # simulated time per minute of wall time), T_END (default the scene's 3 s), FRONT_Z (the front
 # probe's height, default max(1 cm, 1.5 dp)), ROWS (a subset of
-# the rows below), MODULES, CHECK=1 (only `breach check` every run: what the ctest
+# the rows below; walls_rest runs behind DBC only), MODULES, CHECK=1 (only `breach check` every run: what the ctest
 # paper_sweep_scenes does), PYTHON.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -44,14 +44,27 @@ row_sets() {
                           --set physics.viscosity=artificial --set physics.artificial_alpha=0.01535) ;;
     cubic) ROW_SETS=(--set physics.kernel=cubic) ;;
     symplectic) ROW_SETS=(--set physics.integrator=symplectic) ;;
+    # The best setting with every wall at rest in the viscous terms and the velocity gradient,
+    # as DualSPHysics' NN fork v5.0 computes all of the study's runs (physics.wall_viscous_velocity,
+    # cases/README.md): the rising gate drags no gel. The study's question about the gate. Only
+    # behind walls whose velocity the viscous terms mirror: DBC here (row_modules).
+    walls_rest) ROW_SETS=(--set physics.wall_viscous_velocity=rest) ;;
     *) echo "paper/sweep.sh: unknown row '$1'" >&2; exit 2 ;;
   esac
 }
-ROWS=${ROWS:-best fda fda_dsph artificial cubic symplectic}
+# The modules a row runs behind (default all).
+row_modules() {
+  case $1 in
+    walls_rest) echo dbc ;;
+    *) echo "$MODULES" ;;
+  esac
+}
+ROWS=${ROWS:-best fda fda_dsph artificial cubic symplectic walls_rest}
 
 status=0
 for m in $MODULES; do
   for row in $ROWS; do
+    case " $(row_modules "$row") " in *" $m "*) ;; *) continue ;; esac
     name=${row}_$m
     module_sets "$m"
     row_sets "$row"

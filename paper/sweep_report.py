@@ -2,12 +2,13 @@
 """Table and figures of the study's settings sweep (paper/sweep.sh).
 
     python3 paper/sweep_report.py --runs RUNS_DIR --out OUT_DIR [--modules dbc mdbc ghost]
-        [--rows best fda artificial cubic symplectic]
+        [--rows best fda fda_dsph artificial cubic symplectic walls_rest]
         [--reference front=CSV] [--reference sensor1=CSV] [--reference sensor2=CSV]
 
 RUNS_DIR/<row>_<module> are `breach run`s of cases/gate3d_carbopol_study.toml. For each run
 the script reads probes/front.csv (front position, m from the back wall, on a line 3 cm above
-the bed), probes/sensor1_x615mm.csv and probes/sensor2_x725mm.csv (the free-surface height at
+the bed), probes/tip.csv (the leading edge: the furthest gel particle with neighbours in the
+channel's lowest 5 cm; runs before session 33 lack it), probes/sensor1_x615mm.csv and probes/sensor2_x725mm.csv (the free-surface height at
 the study's two depth sensors, m) and summary.json (steps, wall seconds, device).
 
 The study's metric is the mean relative error against its measurements (front, sensor 1,
@@ -23,7 +24,8 @@ run's probe times) where it is positive, the run's value is interpolated linearl
 and |run - ref| / ref is averaged; a front counts from when the reference front has passed the
 gate's downstream face (x > 0.34 m), a depth from when the reference depth is positive.
 
-Writes OUT/sweep.csv, OUT/sweep.md, OUT/sweep_fronts.png, OUT/sweep_sensors.png.
+Writes OUT/sweep.csv, OUT/sweep.md, OUT/sweep_fronts.png, OUT/sweep_sensors.png, and
+OUT/sweep_tips.png where runs have the tip probe.
 --fronts-only leaves the depth sensors out: for runs made before session 32, whose height
 probes took the dry start of a line on the bed for the surface (validation/probes.h).
 Needs numpy and matplotlib.
@@ -53,8 +55,14 @@ STUDY = {
     "artificial": ("artificial viscosity", (77, 39, 64)),
     "cubic": ("cubic spline kernel", (10, 13, 22)),
     "symplectic": ("Symplectic", (10, 12, 24)),
+    # Every run of the study had its walls at rest in the viscous terms (DualSPHysics' NN fork,
+    # paper/README.md), so the study's errors for its best setting are this row's as well.
+    "walls_rest": ("best, walls at rest in the viscous terms (as DualSPHysics NN computes them)", (10, 12, 23)),
 }
-PROBES = {"front": "front", "sensor1": "sensor1_x615mm", "sensor2": "sensor2_x725mm"}
+# Rows that run behind some modules only (paper/sweep.sh row_modules).
+ROW_MODULES = {"walls_rest": ("dbc",)}
+PROBES = {"front": "front", "tip": "tip", "sensor1": "sensor1_x615mm", "sensor2": "sensor2_x725mm"}
+SHORT = {"front": "front", "tip": "tip", "sensor1": "s1", "sensor2": "s2"}
 FRONT_START = 0.34  # m: the front probe's line starts just downstream of the gate
 LABEL = {"dbc": "DBC", "mdbc": "mDBC", "ghost": "ghost"}
 
@@ -73,7 +81,7 @@ def mre(run_s, ref_s, quantity):
         return None
     t_run, v_run = run_s
     t_ref, v_ref = ref_s
-    keep = (t_ref <= t_run[-1]) & ((v_ref > FRONT_START) if quantity == "front" else (v_ref > 0))
+    keep = (t_ref <= t_run[-1]) & ((v_ref > FRONT_START) if quantity in ("front", "tip") else (v_ref > 0))
     if not keep.any():
         return None
     v = np.interp(t_ref[keep], t_run, v_run)
@@ -116,6 +124,8 @@ def main():
     runs = {}
     for m in a.modules:
         for r in a.rows:
+            if m not in ROW_MODULES.get(r, a.modules):
+                continue
             d = os.path.join(a.runs, f"{r}_{m}")
             sm_path = os.path.join(d, "summary.json")
             if not os.path.exists(sm_path):
@@ -162,8 +172,9 @@ def main():
         return f"{p:,}" if isinstance(p, int) else str(p)
 
     lines = []
-    q = " / ".join({"front": "front", "sensor1": "s1", "sensor2": "s2"}[k] for k in PROBES)
-    lines.append(f"| setting | walls | study's MRE vs lab, {q} (%) | front at 1 / 2 / 3 s (m) "
+    q = " / ".join(SHORT[k] for k in PROBES)
+    qs = " / ".join(SHORT[k] for k in PROBES if k != "tip")
+    lines.append(f"| setting | walls | study's MRE vs lab, {qs} (%) | front at 1 / 2 / 3 s (m) "
                  f"| vs best, {q} (%) | vs DBC, {q} (%) "
                  + (f"| vs measured, {q} (%) " if refs else "")
                  + "| steps | wall s | particle-steps/s |")
@@ -173,7 +184,7 @@ def main():
     for rec in sorted(rows_out, key=lambda x: (order[x["row"]], morder[x["module"]])):
         study = STUDY.get(rec["row"], (rec["row"], (None,) * 3))
         tri = lambda k: " / ".join(fmt(rec[f"{q}_{k}_pct"], ".2f") for q in PROBES)  # noqa: E731
-        study_err = study[1] if len(PROBES) == 3 else study[1][:1]
+        study_err = study[1] if "sensor1" in PROBES else study[1][:1]
         lines.append(
             f"| {study[0] if rec['module'] == a.modules[0] else '〃'} | {LABEL.get(rec['module'], rec['module'])} "
             f"| {' / '.join(fmt(x, 'd') if x is not None else '–' for x in study_err)} "
@@ -192,12 +203,13 @@ def main():
         if resumed:
             f.write("\n† resumed from a checkpoint: the wall seconds are the resumed part's only: "
                     + ", ".join(resumed) + ".\n")
-        missing = [f"{r}_{m}" for m in a.modules for r in a.rows if (r, m) not in runs]
+        missing = [f"{r}_{m}" for m in a.modules for r in a.rows
+                   if (r, m) not in runs and m in ROW_MODULES.get(r, a.modules)]
         if missing:
             f.write("\nNot run (no summary.json): " + ", ".join(missing) + ".\n")
 
     # Figures: one panel per module, the rows as lines.
-    colours = dict(zip(STUDY, ["0.6", "tab:blue", "tab:purple", "tab:red", "tab:green", "tab:orange"]))
+    colours = dict(zip(STUDY, ["0.6", "tab:blue", "tab:purple", "tab:red", "tab:green", "tab:orange", "tab:brown"]))
 
     def style(r):  # the best setting wide and beneath, so that the rows that match it show
         return {"lw": 3.5, "zorder": 1} if r == "best" else {"lw": 1.2, "zorder": 2}
@@ -217,6 +229,26 @@ def main():
     axes[0][0].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "sweep_fronts.png"), dpi=120)
+
+    # The tip probe (the leading edge a camera sees) beside the front line, where runs have it.
+    if any(run["s"]["tip"] is not None for run in runs.values()):
+        fig, axes = plt.subplots(1, len(a.modules), figsize=(4.2 * len(a.modules), 3.6), sharey=True, squeeze=False)
+        for ax, m in zip(axes[0], a.modules):
+            for r in a.rows:
+                run = runs.get((r, m))
+                if run and run["s"]["tip"] is not None:
+                    ax.plot(*run["s"]["tip"], color=colours.get(r), label=r, **style(r))
+                if run and run["s"]["front"] is not None and r == "best":
+                    ax.plot(*run["s"]["front"], color="k", ls=":", lw=1, label="best, front line")
+            if "front" in refs:
+                ax.plot(*refs["front"], "ko", ms=3, label="measured")
+            ax.set_title(f"tip, {LABEL.get(m, m)} walls")
+            ax.set_xlabel("t (s)")
+            ax.grid(alpha=0.3)
+        axes[0][0].set_ylabel("leading edge x (m from the back wall)")
+        axes[0][0].legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.out, "sweep_tips.png"), dpi=120)
 
     if "sensor1" not in PROBES:
         print(open(os.path.join(a.out, "sweep.md")).read())

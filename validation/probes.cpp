@@ -1,7 +1,12 @@
 #include "validation/probes.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <unordered_map>
+
+#include "core/exec/hd.h"
 
 namespace breach::validation {
 
@@ -22,6 +27,63 @@ double first_crossing(const std::vector<double>& ksum, double threshold, bool fr
   return 1;
 }
 
+double tip_position(const std::vector<Real4>& pos, const Vec3d& start, const Vec3d& end, double radius,
+                    int min_neighbours) {
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::fabs(end[a] - start[a]) > std::fabs(end[axis] - start[axis])) axis = a;
+  const double dir = end[axis] > start[axis] ? 1.0 : -1.0;
+  Vec3d lo, hi;
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = std::min(start[a], end[a]);
+    hi[a] = std::max(start[a], end[a]);
+  }
+  // The fluid in the box grown by the radius (the neighbours of those inside it), binned in
+  // cells of the radius.
+  std::vector<Vec3d> near;
+  std::vector<std::size_t> inside;
+  for (const Real4& p : pos) {
+    if (!is_fluid(code_of(p))) continue;
+    const Vec3d x{double(p.x), double(p.y), double(p.z)};
+    bool in_grown = true, in_box = true;
+    for (int a = 0; a < 3; ++a) {
+      in_grown = in_grown && x[a] >= lo[a] - radius && x[a] <= hi[a] + radius;
+      in_box = in_box && x[a] >= lo[a] && x[a] <= hi[a];
+    }
+    if (!in_grown) continue;
+    if (in_box) inside.push_back(near.size());
+    near.push_back(x);
+  }
+  auto cell = [&](const Vec3d& x, int a) { return std::int64_t(std::floor((x[a] - lo[a]) / radius)) + 1; };
+  auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) { return (i * 1000003 + j) * 1000003 + k; };
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+  for (std::size_t n = 0; n < near.size(); ++n)
+    cells[key(cell(near[n], 0), cell(near[n], 1), cell(near[n], 2))].push_back(n);
+  auto neighbours = [&](std::size_t n) {
+    const Vec3d& x = near[n];
+    int count = 0;
+    const std::int64_t ci = cell(x, 0), cj = cell(x, 1), ck = cell(x, 2);
+    for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
+      for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
+        for (std::int64_t k = ck - 1; k <= ck + 1; ++k) {
+          const auto it = cells.find(key(i, j, k));
+          if (it == cells.end()) continue;
+          for (const std::size_t m : it->second) {
+            if (m == n) continue;
+            const double dx = near[m][0] - x[0], dy = near[m][1] - x[1], dz = near[m][2] - x[2];
+            if (dx * dx + dy * dy + dz * dz < radius * radius) ++count;
+          }
+        }
+    return count;
+  };
+  // The furthest first; the first with enough neighbours is the tip.
+  std::sort(inside.begin(), inside.end(),
+            [&](std::size_t a, std::size_t b) { return dir * near[a][axis] > dir * near[b][axis]; });
+  for (const std::size_t n : inside)
+    if (neighbours(n) >= min_neighbours) return near[n][axis];
+  return start[axis];
+}
+
 ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::string& out_dir, double resume_time) {
   const auto dir = std::filesystem::path(out_dir) / "probes";
   std::filesystem::create_directories(dir);
@@ -35,6 +97,13 @@ ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::stri
       quantity = "pressure_Pa";
     } else if (spec.kind == ProbeKind::force) {
       quantity = std::string("force_") + "xyz"[spec.component] + (setup.dim == 2 ? "_N_per_m" : "_N");
+    } else if (spec.kind == ProbeKind::tip) {
+      p.axis = 0;
+      for (int a = 1; a < 3; ++a)
+        if (std::fabs(spec.end[a] - spec.start[a]) > std::fabs(spec.end[p.axis] - spec.start[p.axis])) p.axis = a;
+      p.min_neighbours = spec.min_neighbours > 0 ? spec.min_neighbours : (setup.dim == 3 ? 6 : 3);
+      p.radius = 2 * setup.dp;
+      quantity = std::string("tip_") + "xyz"[p.axis] + "_m";
     } else {
       Vec3d d{spec.end[0] - spec.start[0], spec.end[1] - spec.start[1], spec.end[2] - spec.start[2]};
       const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -58,11 +127,19 @@ ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::stri
 }
 
 void ProbeSet::observe(EngineBase& engine) {
+  std::vector<Real4> positions;
   for (std::size_t k = 0; k < probes_.size(); ++k) {
     Probe& p = probes_[k];
     double value = 0;
     if (p.spec.kind == ProbeKind::force) {
       value = engine.body_force()[p.spec.component];
+      last_[k] = value;
+      p.csv->append(engine.time(), value);
+      continue;
+    }
+    if (p.spec.kind == ProbeKind::tip) {
+      if (positions.empty()) positions = engine.positions();  // one download for all tip probes
+      value = tip_position(positions, p.spec.start, p.spec.end, p.radius, p.min_neighbours);
       last_[k] = value;
       p.csv->append(engine.time(), value);
       continue;

@@ -12,6 +12,13 @@
 //            the threshold, i.e. the point is dry).
 //  force     one component of the fluid's force on a [[body]] (pressure and viscous pair
 //            terms of the last force pass), N in 3D, N per metre of depth in 2D.
+//  tip       the leading edge of the fluid as a camera sees it: the coordinate, along the
+//            dominant axis of the box with corners start and end, of the fluid particle
+//            furthest from start inside the box that has at least min_neighbours other fluid
+//            particles within 2 dp (so that a lone splash ahead does not count); start's
+//            coordinate if there is none. Where the layer behind the front is thinner than a
+//            kernel support, the front probe's kernel sum falls below its threshold behind the
+//            edge and reads short; this one does not.
 // Thresholds default to 0.5 in 3D and 0.4 in 2D (DualSPHysics' gauges). Each probe writes
 // DIR/probes/<name>.csv with header time_s,<quantity>.
 #pragma once
@@ -31,6 +38,10 @@ namespace breach::validation {
 // probes); 0 if there is none.
 double first_crossing(const std::vector<double>& ksum, double threshold, bool from_first_wet = false);
 
+// The tip probe's value (above) over positions with code bits in w (EngineBase::positions).
+double tip_position(const std::vector<Real4>& pos, const Vec3d& start, const Vec3d& end, double radius,
+                    int min_neighbours);
+
 class ProbeSet final : public Observer {
  public:
   // resume_time >= 0: continue existing series, dropping rows after that time.
@@ -46,6 +57,8 @@ class ProbeSet final : public Observer {
     std::vector<Vec3d> points;
     int axis = 0;
     double threshold = 0.5;
+    int min_neighbours = 0;  // tip
+    double radius = 0;       // tip: 2 dp
     std::unique_ptr<SeriesWriter> csv;
   };
   std::vector<Probe> probes_;

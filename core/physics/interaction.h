@@ -62,8 +62,9 @@ struct InteractionParams {
   int constitutive;  // 1: constitutive (stress-divergence) form, 0: Morris form
   // Force probe: the code of the body whose pairs are summed into body_force (-2: none).
   code_t force_code;
-  // Boundary particles' velocities for the viscous terms (rule viscous_velocity_field), or
-  // null: the viscous terms use vel_rho like the others.
+  // Boundary particles' velocities for the viscous terms (rule viscous_velocity_field; zeros
+  // with physics.wall_viscous_velocity = "rest"), or null: the viscous terms use vel_rho like
+  // the others. With the mirror rule the mirror is taken about this velocity.
   const Real4* viscous_velocity = nullptr;
   // Particle shifting (core/physics/shifting.h): the mode, and where this pass writes grad C
   // and div r per fluid particle; null in a pass whose result no integrator step reads (the
@@ -370,12 +371,15 @@ struct ForcePass {
           acc -= (m_j * pi_ij) * gw;
         }
       } else if constexpr (Visc == ViscosityKind::non_newtonian) {
-        // The wall's velocity enters mirrored: v_i - (2 v_wall - v_i) = 2 (v_i - v_wall); or the
-        // module's no-slip velocity field.
-        const Vec3 vv = fluid_j                ? vij
-                        : p.viscous_velocity   ? vi - xyz(p.viscous_velocity[j])
-                        : p.rule.wall_velocity_mirror ? wall_mirror_factor(p.wall_offset, j, xi, xyz(pj4), p.wall_d_min) * vij
-                                               : vij;
+        // A wall's velocity is the viscous velocity field's when there is one (the module's
+        // no-slip velocities; zeros with physics.wall_viscous_velocity = "rest"), else its own;
+        // with the mirror rule it enters mirrored: v_i - (2 v_wall - v_i) = 2 (v_i - v_wall).
+        // As strain_rate_tensor reads it.
+        Vec3 vv = vij;
+        if (!fluid_j) {
+          if (p.viscous_velocity) vv = vi - xyz(p.viscous_velocity[j]);
+          if (p.rule.wall_velocity_mirror) vv = wall_mirror_factor(p.wall_offset, j, xi, xyz(pj4), p.wall_d_min) * vv;
+        }
         const Vec3 acc_before_visc = acc;
         const real inv_rr = real(1) / (rho_i * rho_j);
         if (!fda()) {

@@ -71,6 +71,7 @@ const char* to_string(ProbeKind k) {
     case ProbeKind::height: return "height";
     case ProbeKind::pressure: return "pressure";
     case ProbeKind::force: return "force";
+    case ProbeKind::tip: return "tip";
   }
   return "?";
 }

@@ -58,7 +58,7 @@ enum class InitialDensity { hydrostatic, uniform, hydrostatic_compressed };
 // Shifting 0..3): which particles' concentration gradients count, and who is shifted.
 enum class ShiftingKind { none, nobound, nofixed, full };
 enum class ShapeKind { box, mesh };
-enum class ProbeKind { front, height, pressure, force };
+enum class ProbeKind { front, height, pressure, force, tip };
 
 struct DomainSpec {
   int dim = 3;                           // 2 (x-z plane, y = 0) or 3
@@ -148,6 +148,11 @@ struct PhysicsSpec {
   // Non-Newtonian with DBC walls only: the wall velocity the viscous terms see, "midpoint"
   // (2 v_wall - v_i) or "distance" (Morris et al. 1997: extrapolated through the wall surface).
   std::string wall_mirror = "midpoint";
+  // Non-Newtonian with mirrored wall velocities (dbc; mdbc with mdbc_slip = "density") only:
+  // the wall velocity the viscous terms and the velocity gradient mirror, "moving" (each wall
+  // at its body's imposed velocity) or "rest" (every wall at rest, as DualSPHysics' NN fork
+  // v5.0 computes it: a rising gate then drags no gel; cases/README.md).
+  std::string wall_viscous_velocity = "moving";
   double viscous_dt_relaxation = 1.0;     // lambda in dt_nu = h^2 / (lambda nu_max), before the CFL (DualSPHysics: 0.2; cases/README.md)
   double cfl = 0.2;
   std::string boundary = "dbc";
@@ -236,6 +241,7 @@ struct ProbeSpec {
   double threshold = 0;                   // kernel-sum threshold; 0 = 0.5 (3D) / 0.4 (2D)
   std::string body;                       // force probe: the [[body]] whose fluid force is measured
   int component = 0;                      // force probe: 0 x, 1 y, 2 z
+  int min_neighbours = 0;                 // tip probe: fluid neighbours within 2 dp; 0 = 6 (3D) / 3 (2D)
 };
 
 struct Scene {

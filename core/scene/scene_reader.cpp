@@ -480,7 +480,7 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                  "still_water_height", "gamma", "background_pressure", "viscosity", "artificial_alpha",
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
                  "integrator", "verlet_steps", "verlet_filter", "cfl", "boundary", "initial_density", "shear_rate", "fda_rate",
-                 "viscous_form", "viscous_moments", "wall_mirror", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
+                 "viscous_form", "viscous_moments", "wall_mirror", "wall_viscous_velocity", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
                  "wall_contact", "wall_contact_distance", "corrected_condition_max", "noslip_extrapolation", "ghost_inviscid_velocity", "boundary_update", "shifting", "shifting_coefficient",
                  "shifting_free_surface"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
@@ -670,6 +670,14 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
            "'distance' mirrors DBC wall velocities; mDBC and ghost walls take their velocity from the fluid at "
            "their ghost nodes");
     ph.wall_mirror = *wm;
+  }
+  static const Choices<std::string> wall_velocities{{"moving", "moving"}, {"rest", "rest"}};
+  if (const auto wv = opt_choice(p, "wall_viscous_velocity", wall_velocities)) {
+    if (*wv == "rest" && ph.boundary != "dbc" && !(ph.boundary == "mdbc" && ph.mdbc_slip == "density"))
+      fail(p.get("wall_viscous_velocity"), p.key("wall_viscous_velocity"),
+           "'rest' changes the mirrored wall velocity of the viscous terms (boundary 'dbc', or 'mdbc' with "
+           "mdbc_slip = 'density'); boundary '" + ph.boundary + "' takes its walls' viscous velocity from the fluid");
+    ph.wall_viscous_velocity = *wv;
   }
   ph.viscous_dt_relaxation =
       opt_number(p, "viscous_dt_relaxation", Range::positive, "").value_or(ph.viscous_dt_relaxation);
@@ -870,7 +878,7 @@ Scene Reader::convert(toml::table& doc) {
   // Probes.
   static const Choices<ProbeKind> probe_kinds{
       {"front", ProbeKind::front}, {"height", ProbeKind::height}, {"pressure", ProbeKind::pressure},
-      {"force", ProbeKind::force}};
+      {"force", ProbeKind::force}, {"tip", ProbeKind::tip}};
   for (const Tbl& p : tables(root, "probe")) {
     ProbeSpec ps;
     if (!p.get("kind")) missing(p, "kind");
@@ -879,8 +887,13 @@ Scene Reader::convert(toml::table& doc) {
     const Names line_keys{"start", "end", "spacing", "threshold"};
     const Names point_keys{"point"};
     const Names force_keys{"body", "component"};
-    const Names own = line ? line_keys : ps.kind == ProbeKind::force ? force_keys : point_keys;
-    check_keys(p, concat({"kind", "name"}, own), concat(concat(line_keys, point_keys), force_keys),
+    const Names tip_keys{"start", "end", "min_neighbours"};
+    const Names own = line                        ? line_keys
+                      : ps.kind == ProbeKind::force ? force_keys
+                      : ps.kind == ProbeKind::tip   ? tip_keys
+                                                    : point_keys;
+    check_keys(p, concat({"kind", "name"}, own),
+               concat(concat(concat(line_keys, point_keys), force_keys), {"min_neighbours"}),
                fmt::format("by a kind = '{}' probe", to_string(ps.kind)));
     ps.name = req_string(p, "name");
     if (!is_bare_key(ps.name))
@@ -900,6 +913,17 @@ Scene Reader::convert(toml::table& doc) {
         fail(p.get("end"), p.key("end"), "expected end != start: a line probe needs a length");
       ps.spacing = opt_number(p, "spacing", Range::nonneg, "m").value_or(0.0);
       ps.threshold = opt_number(p, "threshold", Range::nonneg, "").value_or(0.0);
+    } else if (ps.kind == ProbeKind::tip) {
+      ps.start = req_vec3(p, "start", "m", note);
+      ps.end = req_vec3(p, "end", "m", note);
+      if (ps.start == ps.end)
+        fail(p.get("end"), p.key("end"), "expected end != start: a tip probe's box needs a length");
+      if (const auto k = opt_number(p, "min_neighbours", Range::nonneg, "")) {
+        if (*k != std::floor(*k) || *k > 1000)
+          fail(p.get("min_neighbours"), p.key("min_neighbours"),
+               fmt::format("expected a whole number of fluid neighbours within 2 dp (0: the default), got {}", *k));
+        ps.min_neighbours = int(*k);
+      }
     } else if (ps.kind == ProbeKind::force) {
       ps.body = req_string(p, "body", note);
       if (!contains(body_names, ps.body))

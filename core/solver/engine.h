@@ -278,6 +278,13 @@ class Engine final : public EngineBase {
     // them; rewritten by the module's pass before every use, so never sorted or saved.
     if (boundary_->pair_rule().viscous_velocity_field && s_.viscosity != ViscosityKind::artificial)
       viscous_vel_.resize(n_);
+    // physics.wall_viscous_velocity = "rest" (DualSPHysics' NN fork): the same field, zero for
+    // good, which the viscous terms mirror in place of the walls' velocities (a mirrored
+    // wall's module writes no viscous field, so nothing overwrites it).
+    if (s_.wall_viscous_rest) {
+      viscous_vel_.resize(n_);
+      Exec::fill_bytes(viscous_vel_.data(), 0, viscous_vel_.bytes());
+    }
     // The wall-contact clamp's counter (boundaries/contact/wall_contact.h), when it is on.
     if (s_.wall_contact_distance > 0) {
       contact_count_.resize(n_);
@@ -474,6 +481,10 @@ class Engine final : public EngineBase {
     sort_particles();
   }
 
+  std::vector<Real4> positions() override {
+    Exec::synchronize();
+    return pos_.download();
+  }
   HostSnapshot snapshot() override {
     // mDBC's and the ghosts' boundary values at the current positions (the integrators carry
     // a boundary particle's state from the start of the step, and the boundary pass of the
@@ -893,7 +904,7 @@ class Engine final : public EngineBase {
       if (prep == BoundaryPrepareKind::ghost_nodes) {
         MdbcPass<Kernel> m{grid(), k, real(s_.mass_fluid), real(s_.rho0), s_.dim,
                            boundary_->options().slip, bk, pos_.data(), ghost_.data(),
-                           vel_rho_.data(), viscous_vel_.size() ? viscous_vel_.data() : nullptr,
+                           vel_rho_.data(), module_viscous_vel(),
                            real(boundary_->options().condition_max)};
         m.press = fused_press();
         m.eos = eos_();
@@ -904,7 +915,7 @@ class Engine final : public EngineBase {
         GhostPass<Kernel> gp{grid(), k, eos_(), real(s_.mass_fluid), s_.dim,
                              Vec3{real(s_.gravity[0]), real(s_.gravity[1]), real(s_.gravity[2])},
                              bk, BodyAccelerations{}, pos_.data(), ghost_.data(), vel_rho_.data(),
-                             viscous_vel_.size() ? viscous_vel_.data() : nullptr,
+                             module_viscous_vel(),
                              real(boundary_->options().condition_max),
                              boundary_->options().quadratic_noslip,
                              boundary_->options().inviscid_wall_velocity};
@@ -1106,6 +1117,11 @@ class Engine final : public EngineBase {
   Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_, ghost_, body_force_;
   Buffer<Exec, Real4> contact_edges_;  // the convex edges of the walls (a few entries; clamp.h)
   Buffer<Exec, Real4> viscous_vel_;  // the boundary module's no-slip velocities (rule viscous_velocity_field)
+  // The field the boundary module writes, or null: only a module whose rule says it has one
+  // (with physics.wall_viscous_velocity = "rest" the field holds zeros the module must keep).
+  Real4* module_viscous_vel() {
+    return boundary_->pair_rule().viscous_velocity_field && viscous_vel_.size() ? viscous_vel_.data() : nullptr;
+  }
   Buffer<Exec, real> press_, visc_dt_, nu_, rate_, limits_;
   Buffer<Exec, std::uint32_t> id_, tmp_u32_, nl_index_, nl_count_, node_fluid_;
   // The walls' second list, around their ghost nodes (separate_node_lists_; sort_particles).

@@ -42,6 +42,9 @@ class EngineBase {
   virtual long steps() const = 0;
   virtual HostSnapshot snapshot() = 0;
   virtual std::vector<Sample> sample(const std::vector<Vec3d>& points) = 0;
+  // Every particle's position (m) with its code bits in w (code_of, hd.h), in the engine's
+  // current (sorted) order: what the tip probe reads, a sixth of a snapshot's download.
+  virtual std::vector<Real4> positions() = 0;
   virtual std::int64_t count_out() = 0;
   // Force of the fluid on the body named by the scene's force probes (zero without one).
   virtual Vec3d body_force() = 0;

@@ -35,6 +35,7 @@ std::vector<std::string> SolverSetup::active_effects() const {
     e.push_back(std::string("viscous_form:") + to_string(viscous_form));
     if (viscous_moments) e.push_back("viscous_moments:normalised");
     if (wall_mirror_distance) e.push_back("wall_mirror:distance");
+    if (wall_viscous_rest) e.push_back("wall_viscous_velocity:rest");
   } else {
     e.push_back(std::string("viscosity:") + to_string(viscosity));
     if (viscous_moments) e.push_back("viscous_moments:normalised");
@@ -127,6 +128,7 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
     s.viscous_form = ph.viscous_form;
     s.viscous_moments = ph.viscous_moments == "normalised";
     s.wall_mirror_distance = ph.wall_mirror == "distance";
+    s.wall_viscous_rest = ph.wall_viscous_velocity == "rest";
     s.eta_rest = s.law.apparent_viscosity(0);
     s.nu = 0;  // the laminar term is off; the law gives the viscosity
   }
@@ -134,6 +136,11 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
     throw SceneError(scene.file, 0, "physics.fda_rate",
                      std::string("only used with a non-Newtonian material (a rheology law); material '") + mat.name +
                          "' is Newtonian");
+  if (!mat.non_newtonian() && ph.wall_viscous_velocity != "moving")
+    throw SceneError(scene.file, 0, "physics.wall_viscous_velocity",
+                     std::string("only used with a non-Newtonian material (a rheology law; the viscous terms of a "
+                                 "Newtonian fluid do not mirror the wall velocity); material '") +
+                         mat.name + "' is Newtonian");
   if (!mat.non_newtonian() && ph.wall_mirror != "midpoint")
     throw SceneError(scene.file, 0, "physics.wall_mirror",
                      std::string("only used with a non-Newtonian material (a rheology law); material '") + mat.name +
@@ -310,8 +317,9 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
   if (s.viscosity == ViscosityKind::laminar_sps) b += 24;
   if (!s.ghost_offset.empty()) b += 16;  // mdbc / ghost: ghost-node offsets
   // ghost: the no-slip velocities of the viscous terms (Engine::viscous_vel_)
-  if (make_boundary_module(s.boundary, s.boundary_options)->pair_rule().viscous_velocity_field &&
-      s.viscosity != ViscosityKind::artificial)
+  if ((make_boundary_module(s.boundary, s.boundary_options)->pair_rule().viscous_velocity_field &&
+       s.viscosity != ViscosityKind::artificial) ||
+      s.wall_viscous_rest)
     b += 16;
   if (s.force_body >= 0) b += 16;        // force probe accumulator
   if (s.wall_contact_distance > 0) {

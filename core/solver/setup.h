@@ -48,6 +48,10 @@ struct SolverSetup {
   bool fda_rate_dualsphysics = false;  // physics.fda_rate = "dualsphysics-nn": the law at gamma^2 / 2
   bool viscous_moments = false;       // physics.viscous_moments = "normalised"
   bool wall_mirror_distance = false;  // physics.wall_mirror = "distance" (DBC): needs the wall offsets
+  // physics.wall_viscous_velocity = "rest": the mirrored walls' velocity in the viscous terms
+  // and the velocity gradient is 0 (DualSPHysics' NN fork), read from a zeroed viscous
+  // velocity field (Engine::viscous_vel_)
+  bool wall_viscous_rest = false;
   double eta_rest = 0;       // apparent viscosity at rate 0 (the floor), Pa s: the stiffest case
   double dt_viscous_rest = 0;  // CFL h^2 / (lambda eta_rest / rho0), s: the step it would force
   Vec3d gravity{0, 0, -9.81};

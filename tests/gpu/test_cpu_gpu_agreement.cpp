@@ -179,6 +179,10 @@ INSTANTIATE_TEST_SUITE_P(
         LawCase{"rheology = \"herschel-bulkley-papanastasiou\"\ntau_y = 57.12\nK = 15.35\nn = 0.42\nm = 10.0", {}},
         LawCase{"rheology = \"bi-viscosity\"\ntau_c = 57.12\nK = 15.35\nn = 0.42\nB = 0.005",
                 {"physics.integrator=verlet"}},
+        // The study's law with its walls at rest in the viscous terms (DualSPHysics' NN fork):
+        // the rising gate's particles read from the zeroed viscous velocity field.
+        LawCase{"rheology = \"bi-viscosity\"\ntau_c = 57.12\nK = 15.35\nn = 0.42\nB = 0.005",
+                {"physics.integrator=verlet", "physics.wall_viscous_velocity=rest"}},
         LawCase{"rheology = \"bingham\"\ntau_y = 20.0\nmu_p = 5.0\neta_max = 500.0", {}},
         LawCase{"rheology = \"power-law\"\nK = 2.0\nn = 0.6\neta_max = 200.0", {"physics.shear_rate=fda"}},
         LawCase{"rheology = \"newtonian\"\nviscosity = 15.4", {}},

@@ -511,6 +511,9 @@ const BadCase kBadCases[] = {
      "'distance' mirrors DBC wall velocities"},
     {"fda_rate_without_fda.toml", {}, nullptr, 17, "physics.fda_rate",
      "'dualsphysics-nn' changes the pairwise (FDA) shear rate; set physics.shear_rate = 'fda'"},
+    {"wall_viscous_rest_with_ghost.toml", {}, nullptr, 17, "physics.wall_viscous_velocity",
+     "'rest' changes the mirrored wall velocity of the viscous terms (boundary 'dbc', or 'mdbc' with mdbc_slip = "
+     "'density'); boundary 'ghost' takes its walls' viscous velocity from the fluid"},
     {"viscous_moments_constitutive.toml", {}, nullptr, 17, "physics.viscous_moments",
      "'normalised' applies to the Morris form"},
     {"noslip_quadratic_with_mdbc.toml", {}, nullptr, 18, "physics.noslip_extrapolation",

@@ -266,6 +266,22 @@ TEST(Couette, NewtonianWallStressWithMdbcWithinOnePercent) {
   EXPECT_NEAR(tau, 100.0, 1.0);
 }
 
+// physics.wall_viscous_velocity = "rest" (DualSPHysics' NN fork: every wall mirrored as if at
+// rest in the viscous terms and the velocity gradient). DBC walls, the Newtonian law: with
+// the lid's true velocity the fluid drags it back (tau_w = 100 Pa exactly; DBC's midpoint
+// mirror reads 98.4 Pa); with the walls at rest the lid shears nothing and the fluid stays
+// still, so the drag is gone, whatever the lid's speed. What the rising gate of the study's
+// runs did to the gel.
+TEST(Couette, WallsAtRestInTheViscousTermsDragNothing) {
+  const double moving = couette_wall_stress({"physics.boundary=dbc"}, true);
+  const double rest = couette_wall_stress({"physics.boundary=dbc", "physics.wall_viscous_velocity=rest"}, true);
+  std::printf("Couette (Newtonian law, DBC): wall shear stress %.3f Pa with the lid's velocity, %.3g Pa with the "
+              "walls at rest in the viscous terms (exact 100 Pa)\n",
+              moving, rest);
+  EXPECT_GT(moving, 50.0);
+  EXPECT_LT(std::abs(rest), 0.01 * moving);
+}
+
 // The paper's Carbopol: tau_w = tau_y + K (U/H)^n = 97.49 Pa (issue 3: within 3 %), SPH
 // shear rate. Measured 96.81 Pa (-0.7 %) since the walls compute their own rate and viscosity
 // (session 3; it was 110.5 Pa, +13 %, when wall particles took the fluid's viscosity).

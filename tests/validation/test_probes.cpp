@@ -52,5 +52,62 @@ TEST(Probes, HeightLineStartingDryReadsTheDepth3D) {
   }
 }
 
+// The tip probe on a lattice at dp = 0.01 m (x-z plane): a block 10 rows deep up to x = 0.5, a
+// sheet one particle thick ahead of it to x = 0.8 (the thin layer behind a front), a droplet of
+// two particles at x = 1.2, and a wall row under everything, which never counts. Within
+// 1.9 dp (clear of the lattice's 2 dp ring) a sheet particle has 2 fluid neighbours, the
+// sheet's end and each droplet particle 1, the sheet's first particle 3 (it touches the block's
+// corner), a block particle 3 to 8 (5 on its front face, 6 on the face's second row).
+TEST(Probes, TipIsTheFurthestFluidWithNeighbours) {
+  const double dp = 0.01, r = 1.9 * dp;
+  std::vector<Real4> pos;
+  auto add = [&](double x, double z, code_t c) {
+    pos.push_back(Real4{real(x), real(0), real(z), code_as_real(c)});
+  };
+  for (int i = 0; i <= 50; ++i)
+    for (int k = 0; k < 10; ++k) add(i * dp, (k + 0.5) * dp, kFluid);
+  for (int i = 51; i <= 80; ++i) add(i * dp, 0.5 * dp, kFluid);
+  add(1.2, 0.5 * dp, kFluid);
+  add(1.2 + dp, 0.5 * dp, kFluid);
+  for (int i = 0; i <= 150; ++i) add(i * dp, -0.5 * dp, kFixedWall);
+  const Vec3d start{0.0, -0.1, 0.0}, end{1.5, 0.1, 0.05};
+  EXPECT_NEAR(tip_position(pos, start, end, r, 0), 1.21, 1e-6);  // no filter: the droplet
+  EXPECT_NEAR(tip_position(pos, start, end, r, 2), 0.79, 1e-6);  // the sheet, one short of its end
+  EXPECT_NEAR(tip_position(pos, start, end, r, 3), 0.51, 1e-6);  // the sheet's root
+  EXPECT_NEAR(tip_position(pos, start, end, r, 6), 0.50, 1e-6);  // the block's face
+  EXPECT_NEAR(tip_position(pos, start, end, r, 7), 0.49, 1e-6);  // behind it
+  // Measured the other way (start at the far end) it finds the back of the block, x = 0.
+  EXPECT_NEAR(tip_position(pos, end, start, r, 3), 0.0, 1e-6);
+  // A box that holds no fluid reads its start.
+  EXPECT_NEAR(tip_position(pos, Vec3d{0.9, -0.1, 0.0}, Vec3d{1.1, 0.1, 0.05}, r, 3), 0.9, 1e-6);
+}
+
+// The tip probe in a run: the 2D Koshizuka & Oka column at dp = 0.02 m after 0.3 s, a front
+// many dp thick. There the edge particle and the front line's kernel-sum crossing (3 cm up,
+// threshold 0.4, which lies about half a dp beyond the last particles) agree within 2 dp:
+// 1.832 m against 1.843 m.
+TEST(Probes, TipAgreesWithTheFrontLineOnAThickFront) {
+  const std::vector<std::string> sets = {
+      "run.dp=0.02", "run.t_end=0.3", "output.snapshot_interval=0",
+      "probe.2.kind=tip", "probe.2.name=tip", "probe.2.start=[0.0,0.0,0.0]", "probe.2.end=[4.0,0.0,0.2]"};
+  const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"), sets);
+  RunOptions opt;
+  opt.out_dir = testing::temp_dir("tip_probe_ko");
+  opt.backend = "cpu";
+  opt.quiet = true;
+  const RunResult r = run_scene(scene, opt, scene_probes());
+  ASSERT_TRUE(r.completed) << r.error;
+  auto last = [&](const std::string& name) {
+    std::ifstream f(opt.out_dir + "/probes/" + name + ".csv");
+    std::string line, l;
+    while (std::getline(f, line))
+      if (!line.empty() && line[0] != '#') l = line;
+    return std::stod(l.substr(l.find(',') + 1));
+  };
+  const double front = last(scene.probes[0].name), tip = last("tip");
+  std::printf("K&O at 0.3 s, dp 0.02 m: front line %.4f m, tip %.4f m\n", front, tip);
+  EXPECT_NEAR(tip, front, 2 * 0.02);
+}
+
 }  // namespace
 }  // namespace breach::validation
