@@ -38,10 +38,10 @@ double tip_position(const std::vector<Real4>& pos, const Vec3d& start, const Vec
     lo[a] = std::min(start[a], end[a]);
     hi[a] = std::max(start[a], end[a]);
   }
-  // The fluid in the box grown by the radius (the neighbours of those inside it), binned in
-  // cells of the radius.
-  std::vector<Vec3d> near;
-  std::vector<std::size_t> inside;
+  // The fluid in the box grown by the radius (the neighbours of those inside it), as s =
+  // dir (x_axis - start_axis), the distance from start along the axis.
+  std::vector<Vec3d> grown;
+  double s_max = -1;
   for (const Real4& p : pos) {
     if (!is_fluid(code_of(p))) continue;
     const Vec3d x{double(p.x), double(p.y), double(p.z)};
@@ -51,37 +51,54 @@ double tip_position(const std::vector<Real4>& pos, const Vec3d& start, const Vec
       in_box = in_box && x[a] >= lo[a] && x[a] <= hi[a];
     }
     if (!in_grown) continue;
-    if (in_box) inside.push_back(near.size());
-    near.push_back(x);
+    grown.push_back(x);
+    if (in_box) s_max = std::max(s_max, dir * (x[axis] - start[axis]));
   }
-  auto cell = [&](const Vec3d& x, int a) { return std::int64_t(std::floor((x[a] - lo[a]) / radius)) + 1; };
-  auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) { return (i * 1000003 + j) * 1000003 + k; };
-  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
-  for (std::size_t n = 0; n < near.size(); ++n)
-    cells[key(cell(near[n], 0), cell(near[n], 1), cell(near[n], 2))].push_back(n);
-  auto neighbours = [&](std::size_t n) {
-    const Vec3d& x = near[n];
-    int count = 0;
-    const std::int64_t ci = cell(x, 0), cj = cell(x, 1), ck = cell(x, 2);
-    for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
-      for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
-        for (std::int64_t k = ck - 1; k <= ck + 1; ++k) {
-          const auto it = cells.find(key(i, j, k));
-          if (it == cells.end()) continue;
-          for (const std::size_t m : it->second) {
-            if (m == n) continue;
-            const double dx = near[m][0] - x[0], dy = near[m][1] - x[1], dz = near[m][2] - x[2];
-            if (dx * dx + dy * dy + dz * dz < radius * radius) ++count;
+  if (s_max < 0) return start[axis];
+  // The edge is near the furthest particle: look in a slab behind it first, and widen the
+  // slab (doubling it) only while it holds no particle with enough neighbours.
+  const double length = hi[axis] - lo[axis];
+  for (double slab = 10 * radius;; slab *= 2) {
+    const double s_lo = s_max - slab;  // particles inside the box with s >= s_lo are candidates
+    std::vector<Vec3d> near;
+    std::vector<std::size_t> inside;
+    for (const Vec3d& x : grown) {
+      const double s = dir * (x[axis] - start[axis]);
+      if (s < s_lo - radius) continue;
+      bool in_box = true;
+      for (int a = 0; a < 3; ++a) in_box = in_box && x[a] >= lo[a] && x[a] <= hi[a];
+      if (in_box && s >= s_lo) inside.push_back(near.size());
+      near.push_back(x);
+    }
+    auto cell = [&](const Vec3d& x, int a) { return std::int64_t(std::floor((x[a] - lo[a]) / radius)) + 1; };
+    auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) { return (i * 1000003 + j) * 1000003 + k; };
+    std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+    for (std::size_t n = 0; n < near.size(); ++n)
+      cells[key(cell(near[n], 0), cell(near[n], 1), cell(near[n], 2))].push_back(n);
+    auto neighbours = [&](std::size_t n) {
+      const Vec3d& x = near[n];
+      int count = 0;
+      const std::int64_t ci = cell(x, 0), cj = cell(x, 1), ck = cell(x, 2);
+      for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
+        for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
+          for (std::int64_t k = ck - 1; k <= ck + 1; ++k) {
+            const auto it = cells.find(key(i, j, k));
+            if (it == cells.end()) continue;
+            for (const std::size_t m : it->second) {
+              if (m == n) continue;
+              const double dx = near[m][0] - x[0], dy = near[m][1] - x[1], dz = near[m][2] - x[2];
+              if (dx * dx + dy * dy + dz * dz < radius * radius) ++count;
+            }
           }
-        }
-    return count;
-  };
-  // The furthest first; the first with enough neighbours is the tip.
-  std::sort(inside.begin(), inside.end(),
-            [&](std::size_t a, std::size_t b) { return dir * near[a][axis] > dir * near[b][axis]; });
-  for (const std::size_t n : inside)
-    if (neighbours(n) >= min_neighbours) return near[n][axis];
-  return start[axis];
+      return count;
+    };
+    // The furthest first; the first with enough neighbours is the tip.
+    std::sort(inside.begin(), inside.end(),
+              [&](std::size_t a, std::size_t b) { return dir * near[a][axis] > dir * near[b][axis]; });
+    for (const std::size_t n : inside)
+      if (neighbours(n) >= min_neighbours) return near[n][axis];
+    if (slab >= length + radius) return start[axis];  // the whole box, and none counts
+  }
 }
 
 ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::string& out_dir, double resume_time) {
