@@ -24,8 +24,9 @@ run's probe times) where it is positive, the run's value is interpolated linearl
 and |run - ref| / ref is averaged; a front counts from when the reference front has passed the
 gate's downstream face (x > 0.34 m), a depth from when the reference depth is positive.
 
-Writes OUT/sweep.csv, OUT/sweep.md, OUT/sweep_fronts.png, OUT/sweep_sensors.png, and
-OUT/sweep_tips.png where runs have the tip probe.
+Writes OUT/sweep.csv, OUT/sweep.md, OUT/sweep_fronts.png, OUT/sweep_sensors.png,
+OUT/sweep_boundaries.png (the boundary comparison: the best setting behind each module, and
+its cost in wall time), and OUT/sweep_tips.png where runs have the tip probe.
 --fronts-only leaves the depth sensors out: for runs made before session 32, whose height
 probes took the dry start of a line on the bed for the surface (validation/probes.h).
 Needs numpy and matplotlib.
@@ -158,7 +159,9 @@ def main():
         for k in PROBES:
             rec[f"{k}_vs_best_pct"] = mre(run["s"][k], best["s"][k], k) if best and r != "best" else None
             rec[f"{k}_vs_dbc_pct"] = mre(run["s"][k], dbc["s"][k], k) if dbc and m != "dbc" else None
-            rec[f"{k}_vs_measured_pct"] = mre(run["s"][k], refs.get(k), k) if k in refs else None
+            # The laboratory's front is a camera's leading edge: the tip compares with it too.
+            ref = refs.get(k) if k != "tip" else refs.get("tip", refs.get("front"))
+            rec[f"{k}_vs_measured_pct"] = mre(run["s"][k], ref, k) if ref is not None else None
         rows_out.append(rec)
 
     keys = list(rows_out[0].keys())
@@ -250,6 +253,7 @@ def main():
         fig.tight_layout()
         fig.savefig(os.path.join(a.out, "sweep_tips.png"), dpi=120)
 
+    boundary_figure(a, runs, rows_out, refs)
     if "sensor1" not in PROBES:
         print(open(os.path.join(a.out, "sweep.md")).read())
         return
@@ -275,6 +279,77 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "sweep_sensors.png"), dpi=120)
     print(open(os.path.join(a.out, "sweep.md")).read())
+
+
+def boundary_figure(a, runs, rows_out, refs):
+    """sweep_boundaries.png: the boundary comparison the study asked for. The best setting
+    behind each module (and behind DBC with its walls at rest in the viscous terms, as the NN
+    fork computes every run): the leading edge, the depths, and each run's difference from
+    DBC's (or, given --reference, its error against the measurement) against its wall time."""
+    best = [(m, runs[("best", m)]) for m in a.modules if ("best", m) in runs]
+    if not best:
+        return
+    colour = {"dbc": "tab:blue", "mdbc": "tab:orange", "ghost": "tab:green"}
+    edge = "tip" if any(run["s"]["tip"] is not None for _, run in best) else "front"
+    rest = runs.get(("walls_rest", "dbc"))
+    fig, axes = plt.subplots(1, 3, figsize=(14.0, 4.0), squeeze=False)
+    ax = axes[0][0]
+    for m, run in best:
+        if run["s"][edge] is not None:
+            ax.plot(*run["s"][edge], color=colour.get(m), label=LABEL.get(m, m))
+    if rest and rest["s"][edge] is not None:
+        ax.plot(*rest["s"][edge], color=colour["dbc"], ls="--", label="DBC, walls at rest")
+    if "front" in refs:
+        ax.plot(*refs["front"], "ko", ms=3, label="measured")
+    ax.set_title(f"best setting: {'leading edge (tip probe)' if edge == 'tip' else 'front line'}")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("x (m from the back wall)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax = axes[0][1]
+    for k, ls in (("sensor1", "-"), ("sensor2", "--")):
+        if k not in PROBES:
+            continue
+        for m, run in best:
+            if run["s"][k] is not None:
+                t, h = run["s"][k]
+                ax.plot(t, 1000 * h, color=colour.get(m), ls=ls, label=f"{LABEL.get(m, m)}, {SHORT[k]}")
+        if k in refs:
+            ax.plot(refs[k][0], 1000 * refs[k][1], "k" + ("o" if k == "sensor1" else "s"), ms=3,
+                    label=f"measured, {SHORT[k]}")
+    ax.set_title("best setting: depth, sensor 1 (solid), 2 (dashed)")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("depth (mm)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    ax = axes[0][2]
+    measured = any(rec[f"{edge}_vs_measured_pct"] is not None for rec in rows_out)
+    for rec in rows_out:
+        if rec["row"] not in ("best", "walls_rest") or rec["wall_s"] is None:
+            continue
+        if measured:
+            y = rec[f"{edge}_vs_measured_pct"]
+        elif rec["row"] == "walls_rest":
+            y = rec[f"{edge}_vs_best_pct"]
+        else:
+            y = 0.0 if rec["module"] == "dbc" else rec[f"{edge}_vs_dbc_pct"]
+        if y is None:
+            continue
+        m = rec["module"]
+        label = LABEL.get(m, m) + (", walls at rest" if rec["row"] == "walls_rest" else "")
+        ax.plot(rec["wall_s"], y, "o" if rec["row"] == "best" else "D", color=colour.get(m), ms=7)
+        ax.annotate(label, (rec["wall_s"], y), textcoords="offset points", xytext=(6, 4), fontsize=8)
+    ax.set_title("what it costs" + (": error against the measurement" if measured else ": difference from DBC"))
+    ax.set_xlabel("wall time of the run (s)")
+    ax.set_xlim(0, 1.25 * max(rec["wall_s"] or 0 for rec in rows_out if rec["row"] in ("best", "walls_rest")))
+    ax.set_ylabel(f"{'tip' if edge == 'tip' else 'front'} MRE " + ("vs measured" if measured else "vs DBC's run")
+                  + " (%)")
+    ax.grid(alpha=0.3)
+    devices = sorted({str(rec["device"]) for rec in rows_out})
+    fig.suptitle(f"Boundary modules, the study's best setting (dp {rows_out[0]['dp_m']} m; {', '.join(devices)})",
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "sweep_boundaries.png"), dpi=120)
 
 
 if __name__ == "__main__":

@@ -234,7 +234,8 @@ BENCHMARK(BM_SymplecticUpdate)->Arg(12)->Unit(benchmark::kMillisecond);
 // The tip probe's host search (validation/probes.h) on the study scene's layout at the
 // paper's dp = 4 mm: the reservoir's remaining column (0.30 x 0.30 x 0.10 m) and a layer 4 cm
 // deep spread to x = 0.93 m over the 0.30 m channel, jittered, on 2 wall layers under the
-// whole of it: about 380 k particles, as many as the run samples every 5 ms of simulated time.
+// whole of it: 294 k particles, of which the search reads every one, as a run does every 5 ms
+// of simulated time.
 void BM_TipProbe(benchmark::State& st) {
   const double dp = 0.004;
   std::mt19937 rng(1);
