@@ -119,7 +119,7 @@ ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::stri
       for (int a = 1; a < 3; ++a)
         if (std::fabs(spec.end[a] - spec.start[a]) > std::fabs(spec.end[p.axis] - spec.start[p.axis])) p.axis = a;
       p.min_neighbours = spec.min_neighbours > 0 ? spec.min_neighbours : (setup.dim == 3 ? 6 : 3);
-      p.radius = 2 * setup.dp;
+      p.radius = std::min(2 * setup.dp, 2 * setup.h);  // the backend's grid holds the kernel support
       quantity = std::string("tip_") + "xyz"[p.axis] + "_m";
     } else {
       Vec3d d{spec.end[0] - spec.start[0], spec.end[1] - spec.start[1], spec.end[2] - spec.start[2]};
@@ -144,7 +144,6 @@ ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::stri
 }
 
 void ProbeSet::observe(EngineBase& engine) {
-  std::vector<Real4> positions;
   for (std::size_t k = 0; k < probes_.size(); ++k) {
     Probe& p = probes_[k];
     double value = 0;
@@ -155,8 +154,7 @@ void ProbeSet::observe(EngineBase& engine) {
       continue;
     }
     if (p.spec.kind == ProbeKind::tip) {
-      if (positions.empty()) positions = engine.positions();  // one download for all tip probes
-      value = tip_position(positions, p.spec.start, p.spec.end, p.radius, p.min_neighbours);
+      value = engine.tip(p.spec.start, p.spec.end, p.radius, p.min_neighbours);
       last_[k] = value;
       p.csv->append(engine.time(), value);
       continue;

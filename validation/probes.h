@@ -15,7 +15,8 @@
 //  tip       the leading edge of the fluid as a camera sees it: the coordinate, along the
 //            dominant axis of the box with corners start and end, of the fluid particle
 //            furthest from start inside the box that has at least min_neighbours other fluid
-//            particles within 2 dp (so that a lone splash ahead does not count); start's
+//            particles within 2 dp (or the kernel support 2h, if smaller), so that a lone
+//            splash ahead does not count; start's
 //            coordinate if there is none. Where the layer behind the front is thinner than a
 //            kernel support, the front probe's kernel sum falls below its threshold behind the
 //            edge and reads short; this one does not.
@@ -38,7 +39,9 @@ namespace breach::validation {
 // probes); 0 if there is none.
 double first_crossing(const std::vector<double>& ksum, double threshold, bool from_first_wet = false);
 
-// The tip probe's value (above) over positions with code bits in w (EngineBase::positions).
+// The tip probe's value (above) over positions with code bits in w (a snapshot's), searched on
+// the host. Runs take it from the backend (EngineBase::tip, one pass and one reduction); this
+// is the reference the tests hold that pass to.
 double tip_position(const std::vector<Real4>& pos, const Vec3d& start, const Vec3d& end, double radius,
                     int min_neighbours);
 

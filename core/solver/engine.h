@@ -151,6 +151,37 @@ struct InitialDensityPass {
   }
 };
 
+// The tip probe's term (Engine::tip, validation/probes.h), for Exec::max_reduce: for a fluid
+// particle inside the box [lo, hi] with at least min_neighbours other fluid particles within
+// sqrt(radius2), 1 + its distance from `start` along `axis` in direction `dir`; 0 otherwise.
+// The maximum over the particles is then the tip (0: there is none).
+struct TipTerm {
+  static constexpr int K = 1;
+  GridView g;
+  const Real4* pos;
+  Vec3 lo, hi;
+  real start;
+  int axis;
+  real dir;
+  real radius2;
+  int min_neighbours;
+  BREACH_HD void operator()(int i, real* v) const {
+    v[0] = 0;
+    const Real4 p = pos[i];
+    if (!is_fluid(code_of(p))) return;
+    const Vec3 x = xyz(p);
+    if (x.x < lo.x || x.x > hi.x || x.y < lo.y || x.y > hi.y || x.z < lo.z || x.z > hi.z) return;
+    int count = 0;
+    // The direct walk: max_reduce's blocks are not the neighbour batch's 128 threads.
+    for_each_neighbour_direct(g, NeighbourPart::fluid, pos, x, [&](int j, Vec3, real r2) {
+      if (j != i && r2 < radius2) ++count;
+    }, Lanes{});
+    if (count < min_neighbours) return;
+    const real c = axis == 0 ? x.x : axis == 1 ? x.y : x.z;
+    v[0] = real(1) + dir * (c - start);
+  }
+};
+
 template <class Kernel>
 struct SamplePass {
   GridView g;
@@ -481,9 +512,22 @@ class Engine final : public EngineBase {
     sort_particles();
   }
 
-  std::vector<Real4> positions() override {
-    Exec::synchronize();
-    return pos_.download();
+  double tip(const Vec3d& start, const Vec3d& end, double radius, int min_neighbours) override {
+    if (radius > 2 * s_.h)
+      throw std::invalid_argument("tip probe: its neighbour radius " + std::to_string(radius) +
+                                  " m exceeds the kernel support 2h = " + std::to_string(2 * s_.h) + " m");
+    passes::TipTerm t{grid(), pos_.data(), {}, {}, 0, 0, 1, real(radius * radius), min_neighbours};
+    for (int a = 1; a < 3; ++a)
+      if (std::fabs(end[a] - start[a]) > std::fabs(end[t.axis] - start[t.axis])) t.axis = a;
+    t.dir = end[t.axis] > start[t.axis] ? real(1) : real(-1);
+    t.start = real(start[t.axis]);
+    t.lo = Vec3{real(std::min(start[0], end[0])), real(std::min(start[1], end[1])), real(std::min(start[2], end[2]))};
+    t.hi = Vec3{real(std::max(start[0], end[0])), real(std::max(start[1], end[1])), real(std::max(start[2], end[2]))};
+    Buffer<Exec, real> out(1);
+    Exec::fill_bytes(out.data(), 0, out.bytes());
+    Exec::template max_reduce<1>(n_, t, out.data());
+    const real m = out.download()[0];
+    return m > 0 ? start[t.axis] + double(t.dir) * (double(m) - 1.0) : start[t.axis];
   }
   HostSnapshot snapshot() override {
     // mDBC's and the ghosts' boundary values at the current positions (the integrators carry

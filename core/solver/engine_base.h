@@ -42,9 +42,12 @@ class EngineBase {
   virtual long steps() const = 0;
   virtual HostSnapshot snapshot() = 0;
   virtual std::vector<Sample> sample(const std::vector<Vec3d>& points) = 0;
-  // Every particle's position (m) with its code bits in w (code_of, hd.h), in the engine's
-  // current (sorted) order: what the tip probe reads, a sixth of a snapshot's download.
-  virtual std::vector<Real4> positions() = 0;
+  // The tip probe (validation/probes.h): along the dominant axis of the box with corners
+  // start and end, the coordinate of the fluid particle furthest from start inside the box
+  // with at least min_neighbours other fluid particles closer than radius (at most the
+  // kernel support 2h); start's coordinate if there is none. One pass and one reduction on the
+  // backend; one number comes back.
+  virtual double tip(const Vec3d& start, const Vec3d& end, double radius, int min_neighbours) = 0;
   virtual std::int64_t count_out() = 0;
   // Force of the fluid on the body named by the scene's force probes (zero without one).
   virtual Vec3d body_force() = 0;

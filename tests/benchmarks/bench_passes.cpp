@@ -13,7 +13,6 @@
 #include "core/solver/engine.h"
 #include "core/solver/engine_base.h"
 #include "core/solver/setup.h"
-#include "validation/probes.h"
 
 namespace breach {
 namespace {
@@ -231,35 +230,24 @@ void BM_SymplecticUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_SymplecticUpdate)->Arg(12)->Unit(benchmark::kMillisecond);
 
-// The tip probe's host search (validation/probes.h) on the study scene's layout at the
-// paper's dp = 4 mm: the reservoir's remaining column (0.30 x 0.30 x 0.10 m) and a layer 4 cm
-// deep spread to x = 0.93 m over the 0.30 m channel, jittered, on 2 wall layers under the
-// whole of it: 294 k particles, of which the search reads every one, as a run does every 5 ms
-// of simulated time.
-void BM_TipProbe(benchmark::State& st) {
-  const double dp = 0.004;
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> u(-0.1 * dp, 0.1 * dp);
-  std::vector<Real4> p;
-  auto add = [&](double x, double y, double z, code_t c) {
-    p.push_back(Real4{real(x + u(rng)), real(y + u(rng)), real(z + u(rng)), code_as_real(c)});
-  };
-  for (double x = 0.5 * dp; x < 0.93; x += dp)
-    for (double y = 0.5 * dp; y < 0.3; y += dp) {
-      const double top = x < 0.30 ? 0.10 : 0.04;
-      for (double z = 0.5 * dp; z < top; z += dp) add(x, y, z, kFluid);
-      for (int k = 1; k <= 2; ++k) add(x, y, (0.5 - k) * dp, kFixedWall);
-    }
-  const Vec3d start{0.34, 0.0, 0.0}, end{1.5, 0.3, 0.05};
+// The tip probe (Engine::tip: a pass over every particle, a neighbour count for each fluid
+// particle inside the box, one reduction) on the study scene at its start, with the box over
+// the reservoir's lowest 5 cm and the channel. Arg: dp in mm. The counter tip_m is the
+// reservoir's face, x = 0.30 m less about a spacing.
+void BM_TipProbe(benchmark::State& state) {
+  const Scene scene = read_scene(std::string(BREACH_SOURCE_DIR) + "/cases/gate3d_carbopol_study.toml",
+                                 {"run.dp=" + std::to_string(state.range(0) / 1000.0)});
+  const ParticleSet ps = build_particles(scene);
+  Engine<CpuExec> engine(make_setup(scene, ps), ps);
   double tip = 0;
-  for (auto _ : st) {
-    tip = validation::tip_position(p, start, end, 2 * dp, 6);
+  for (auto _ : state) {
+    tip = engine.tip({0.0, 0.0, 0.0}, {1.5, 0.3, 0.05}, 2 * scene.run.dp, 6);
     benchmark::DoNotOptimize(tip);
   }
-  st.counters["tip_m"] = tip;
-  st.SetItemsProcessed(st.iterations() * std::int64_t(p.size()));
+  state.counters["tip_m"] = tip;
+  state.SetItemsProcessed(state.iterations() * int64_t(ps.size()));
 }
-BENCHMARK(BM_TipProbe)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TipProbe)->Arg(8)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace breach

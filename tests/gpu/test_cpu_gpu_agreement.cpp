@@ -60,6 +60,14 @@ Diff run_both_scene(const Scene& scene, int steps) {
     for (const auto& [what, k] : {std::pair{"dv", i_vel}, std::pair{"drho", i_rho}})
       std::printf("  largest %s at particle %zu (code %d) at (%.4f, %.4f, %.4f) m\n", what, k, int(a.code[k]),
                   a.position[k].x, a.position[k].y, a.position[k].z);
+  // The tip probe's pass and reduction (EngineBase::tip) over the whole domain, on both
+  // backends: the positions agree to 1e-3 dp, so the tips agree unless a neighbour count flips
+  // at its radius, which moves the tip by a spacing at most.
+  const Vec3d lo = scene.domain.min, hi = scene.domain.max;
+  const double r = std::min(2 * scene.run.dp, 2 * setup.h);
+  const double tip_cpu = cpu->tip(lo, hi, r, 6), tip_gpu = gpu->tip(lo, hi, r, 6);
+  std::printf("  tip over the domain: CPU %.6f m, GPU %.6f m\n", tip_cpu, tip_gpu);
+  EXPECT_NEAR(tip_gpu, tip_cpu, scene.run.dp);
   EXPECT_LT(d.pos, 1e-3 * scene.run.dp);
   EXPECT_LT(d.vel, 1e-3 * std::max(d.vmax, 0.1));
   EXPECT_LT(d.rho, 0.05);  // kg/m^3, i.e. 5e-5 relative

@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "core/scene/geometry.h"
+#include "core/scene/scene_reader.h"
+#include "core/solver/engine_base.h"
+#include "core/solver/setup.h"
 #include "tests/support/run_helpers.h"
 #include "validation/probes.h"
 
@@ -80,6 +84,32 @@ TEST(Probes, TipIsTheFurthestFluidWithNeighbours) {
   EXPECT_NEAR(tip_position(pos, end, start, r, 3), 0.0, 1e-6);
   // A box that holds no fluid reads its start.
   EXPECT_NEAR(tip_position(pos, Vec3d{0.9, -0.1, 0.0}, Vec3d{1.1, 0.1, 0.05}, r, 3), 0.9, 1e-6);
+}
+
+// The backend's tip (EngineBase::tip, one pass and a reduction) against the host search on the
+// same state: the study scene at dp = 20 mm, 0.8 s after the gate starts to rise, the gel
+// spreading into the channel, for three boxes (the channel's lowest 5 cm, the whole tank, the channel measured
+// from its far end) and three neighbour counts.
+TEST(Probes, EngineTipMatchesTheHostSearch) {
+  const Scene scene = read_scene(testing::case_path("gate3d_carbopol_study.toml"),
+                                 {"run.dp=0.02", "output.snapshot_interval=0"});
+  const ParticleSet ps = build_particles(scene);
+  auto engine = make_engine("cpu", make_setup(scene, ps), ps);
+  while (engine->time() < 0.8) engine->step();
+  const HostSnapshot snap = engine->snapshot();
+  const double r = 2 * scene.run.dp;
+  const std::vector<std::pair<Vec3d, Vec3d>> boxes = {
+      {{0.34, 0.0, 0.0}, {1.5, 0.3, 0.05}}, {{0.0, 0.0, 0.0}, {1.5, 0.3, 0.25}}, {{0.5, 0.3, 0.25}, {0.0, 0.0, 0.0}}};
+  for (const auto& [a, b] : boxes)
+    for (const int k : {0, 6, 12}) {
+      const double host = tip_position(snap.position, a, b, r, k), dev = engine->tip(a, b, r, k);
+      EXPECT_NEAR(dev, host, 1e-6) << "box from (" << a[0] << ", " << a[1] << ", " << a[2] << "), k = " << k;
+    }
+  const double edge = engine->tip(boxes[0].first, boxes[0].second, r, 6);
+  std::printf("tip at %.2f s: %.4f m (channel box), %.4f m (from the far end)\n", engine->time(), edge,
+              engine->tip(boxes[2].first, boxes[2].second, r, 6));
+  EXPECT_GT(edge, 0.4);  // the gel is in the channel: the first box is not empty
+  EXPECT_THROW(engine->tip(boxes[0].first, boxes[0].second, 10 * scene.run.dp, 6), std::invalid_argument);
 }
 
 // The tip probe in a run: the 2D Koshizuka & Oka column at dp = 0.02 m after 0.3 s, a front
