@@ -18,6 +18,7 @@ for v in with_tip without_tip; do
   [ $v = without_tip ] && extra=(--set 'probe.4={kind="pressure", name="p_dummy", point=[0.5,0.15,0.02]}')
   $B/breach run $S "${C[@]}" "${extra[@]}" --out /tmp/ov_$v > /tmp/ov_$v.log 2>&1
   echo "$v rc=$? $(grep -E '"wall_seconds"' /tmp/ov_$v/summary.json)"
-  mkdir -p $OUT/$v && cp /tmp/ov_$v/summary.json $OUT/$v/ && cp -r /tmp/ov_$v/probes $OUT/$v/
 done
-tail -n 3 $OUT/with_tip/probes/tip.csv
+# One file (the device tool brings back at most 8): both runs' summaries and probes.
+(cd /tmp && tar czf $OUT/tip_runs.tgz ov_with_tip/summary.json ov_with_tip/probes ov_without_tip/summary.json ov_without_tip/probes)
+tail -n 3 /tmp/ov_with_tip/probes/tip.csv
