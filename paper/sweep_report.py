@@ -216,42 +216,30 @@ def main():
 
     def style(r):  # the best setting wide and beneath, so that the rows that match it show
         return {"lw": 3.5, "zorder": 1} if r == "best" else {"lw": 1.2, "zorder": 2}
-    fig, axes = plt.subplots(1, len(a.modules), figsize=(4.2 * len(a.modules), 3.6), sharey=True, squeeze=False)
-    for ax, m in zip(axes[0], a.modules):
-        for r in a.rows:
-            run = runs.get((r, m))
-            if run and run["s"]["front"] is not None:
-                t, x = run["s"]["front"]
-                ax.plot(t, x, color=colours.get(r), label=r, **style(r))
-        if "front" in refs:
-            ax.plot(*refs["front"], "ko", ms=3, label="measured")
-        ax.set_title(f"front, {LABEL.get(m, m)} walls")
-        ax.set_xlabel("t (s)")
-        ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel("front x (m from the back wall)")
-    axes[0][0].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(a.out, "sweep_fronts.png"), dpi=120)
-
-    # The tip probe (the leading edge a camera sees) beside the front line, where runs have it.
-    if any(run["s"]["tip"] is not None for run in runs.values()):
+    def edge_panels(key, title, ylabel, name):
+        """One panel per module: the rows' series `key` (front or tip), the measured front."""
         fig, axes = plt.subplots(1, len(a.modules), figsize=(4.2 * len(a.modules), 3.6), sharey=True, squeeze=False)
         for ax, m in zip(axes[0], a.modules):
             for r in a.rows:
                 run = runs.get((r, m))
-                if run and run["s"]["tip"] is not None:
-                    ax.plot(*run["s"]["tip"], color=colours.get(r), label=r, **style(r))
-                if run and run["s"]["front"] is not None and r == "best":
+                if run and run["s"][key] is not None:
+                    ax.plot(*run["s"][key], color=colours.get(r), label=r, **style(r))
+                if key == "tip" and r == "best" and run and run["s"]["front"] is not None:
                     ax.plot(*run["s"]["front"], color="k", ls=":", lw=1, label="best, front line")
             if "front" in refs:
                 ax.plot(*refs["front"], "ko", ms=3, label="measured")
-            ax.set_title(f"tip, {LABEL.get(m, m)} walls")
+            ax.set_title(f"{title}, {LABEL.get(m, m)} walls")
             ax.set_xlabel("t (s)")
             ax.grid(alpha=0.3)
-        axes[0][0].set_ylabel("leading edge x (m from the back wall)")
+        axes[0][0].set_ylabel(ylabel)
         axes[0][0].legend(fontsize=8)
         fig.tight_layout()
-        fig.savefig(os.path.join(a.out, "sweep_tips.png"), dpi=120)
+        fig.savefig(os.path.join(a.out, name), dpi=120)
+
+    edge_panels("front", "front", "front x (m from the back wall)", "sweep_fronts.png")
+    # The tip probe (the leading edge a camera sees) beside the front line, where runs have it.
+    if any(run["s"]["tip"] is not None for run in runs.values()):
+        edge_panels("tip", "tip", "leading edge x (m from the back wall)", "sweep_tips.png")
 
     boundary_figure(a, runs, rows_out, refs)
     if "sensor1" not in PROBES:
