@@ -92,18 +92,19 @@ add_test(NAME cli.paper_sweep_scenes_check
 set_tests_properties(cli.paper_sweep_scenes_check PROPERTIES LABELS unit)
 # paper/sweep_report.py regenerates the committed tables of the CPU sweep and of session 33's
 # GPU sweep from their committed runs, to the byte (every number in paper/ comes from a command anyone can rerun). Skipped
-# (77) where the Python found has no numpy or matplotlib.
+# (77) where no Python at hand (CMake's, /usr/bin/python3, python3) has numpy and matplotlib.
 find_package(Python3 COMPONENTS Interpreter QUIET)
 set(BREACH_PYTHON "${Python3_EXECUTABLE}")
 if(NOT BREACH_PYTHON)
   set(BREACH_PYTHON python3)
 endif()
 add_test(NAME paper.sweep_report_regenerates_the_tables
-  COMMAND sh -c "$0 -c 'import numpy, matplotlib' 2>/dev/null || exit 77; cd $1 && \
-                 $0 paper/sweep_report.py --runs paper/results/sweep-cpu-dp20mm/runs --out $2 > /dev/null && \
+  COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib' 2>/dev/null && py=$c && break; done; \
+                 [ -n \"$py\" ] || exit 77; cd $1 && \
+                 $py paper/sweep_report.py --runs paper/results/sweep-cpu-dp20mm/runs --out $2 > /dev/null && \
                  diff $2/sweep.md paper/results/sweep-cpu-dp20mm/sweep.md && \
                  diff $2/sweep.csv paper/results/sweep-cpu-dp20mm/sweep.csv && \
-                 $0 paper/sweep_report.py --runs paper/results/sweep-gpu-2026-12-24-s33/runs --out $2/gpu > /dev/null && \
+                 $py paper/sweep_report.py --runs paper/results/sweep-gpu-2026-12-24-s33/runs --out $2/gpu > /dev/null && \
                  diff $2/gpu/sweep.md paper/results/sweep-gpu-2026-12-24-s33/sweep.md && \
                  diff $2/gpu/sweep.csv paper/results/sweep-gpu-2026-12-24-s33/sweep.csv"
           ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper_report)
