@@ -132,19 +132,21 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
     s.eta_rest = s.law.apparent_viscosity(0);
     s.nu = 0;  // the laminar term is off; the law gives the viscosity
   }
-  if (!mat.non_newtonian() && ph.fda_rate != "consistent")
-    throw SceneError(scene.file, 0, "physics.fda_rate",
-                     std::string("only used with a non-Newtonian material (a rheology law); material '") + mat.name +
-                         "' is Newtonian");
-  if (!mat.non_newtonian() && ph.wall_viscous_velocity != "moving")
-    throw SceneError(scene.file, 0, "physics.wall_viscous_velocity",
-                     std::string("only used with a non-Newtonian material (a rheology law; the viscous terms of a "
-                                 "Newtonian fluid do not mirror the wall velocity); material '") +
-                         mat.name + "' is Newtonian");
-  if (!mat.non_newtonian() && ph.wall_mirror != "midpoint")
-    throw SceneError(scene.file, 0, "physics.wall_mirror",
-                     std::string("only used with a non-Newtonian material (a rheology law); material '") + mat.name +
-                         "' is Newtonian");
+  // Options of the non-Newtonian terms: a Newtonian material must leave them at their defaults.
+  struct LawOnly {
+    const char* key;
+    const std::string& value;
+    const char* fallback;
+    const char* why;
+  };
+  for (const LawOnly& o : {LawOnly{"physics.fda_rate", ph.fda_rate, "consistent", ""},
+                           LawOnly{"physics.wall_viscous_velocity", ph.wall_viscous_velocity, "moving",
+                                   "; the viscous terms of a Newtonian fluid do not mirror the wall velocity"},
+                           LawOnly{"physics.wall_mirror", ph.wall_mirror, "midpoint", ""}})
+    if (!mat.non_newtonian() && o.value != o.fallback)
+      throw SceneError(scene.file, 0, o.key,
+                       std::string("only used with a non-Newtonian material (a rheology law") + o.why +
+                           "); material '" + mat.name + "' is Newtonian");
   if (!mat.non_newtonian() && ph.viscous_moments != "raw") {
     // A Newtonian fluid: the laminar Morris term is normalised (SPS's stress term is not).
     if (ph.viscosity == ViscosityKind::artificial)
