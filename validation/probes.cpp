@@ -121,6 +121,9 @@ ProbeSet::ProbeSet(const Scene& scene, const SolverSetup& setup, const std::stri
       p.min_neighbours = spec.min_neighbours > 0 ? spec.min_neighbours : (setup.dim == 3 ? 6 : 3);
       p.radius = std::min(2 * setup.dp, 2 * setup.h);  // the backend's grid holds the kernel support
       quantity = std::string("tip_") + "xyz"[p.axis] + "_m";
+    } else if (spec.kind == ProbeKind::volume) {
+      p.volume_per_particle = setup.mass_fluid / setup.rho0;
+      quantity = setup.dim == 2 ? "volume_m2" : "volume_m3";
     } else {
       Vec3d d{spec.end[0] - spec.start[0], spec.end[1] - spec.start[1], spec.end[2] - spec.start[2]};
       const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -153,8 +156,10 @@ void ProbeSet::observe(EngineBase& engine) {
       p.csv->append(engine.time(), value);
       continue;
     }
-    if (p.spec.kind == ProbeKind::tip) {
-      value = engine.tip(p.spec.start, p.spec.end, p.radius, p.min_neighbours);
+    if (p.spec.kind == ProbeKind::tip || p.spec.kind == ProbeKind::volume) {
+      value = p.spec.kind == ProbeKind::tip
+                  ? engine.tip(p.spec.start, p.spec.end, p.radius, p.min_neighbours)
+                  : double(engine.count_fluid(p.spec.start, p.spec.end)) * p.volume_per_particle;
       last_[k] = value;
       p.csv->append(engine.time(), value);
       continue;

@@ -72,6 +72,7 @@ const char* to_string(ProbeKind k) {
     case ProbeKind::pressure: return "pressure";
     case ProbeKind::force: return "force";
     case ProbeKind::tip: return "tip";
+    case ProbeKind::volume: return "volume";
   }
   return "?";
 }

@@ -58,7 +58,7 @@ enum class InitialDensity { hydrostatic, uniform, hydrostatic_compressed };
 // Shifting 0..3): which particles' concentration gradients count, and who is shifted.
 enum class ShiftingKind { none, nobound, nofixed, full };
 enum class ShapeKind { box, mesh };
-enum class ProbeKind { front, height, pressure, force, tip };
+enum class ProbeKind { front, height, pressure, force, tip, volume };
 
 struct DomainSpec {
   int dim = 3;                           // 2 (x-z plane, y = 0) or 3

@@ -878,7 +878,7 @@ Scene Reader::convert(toml::table& doc) {
   // Probes.
   static const Choices<ProbeKind> probe_kinds{
       {"front", ProbeKind::front}, {"height", ProbeKind::height}, {"pressure", ProbeKind::pressure},
-      {"force", ProbeKind::force}, {"tip", ProbeKind::tip}};
+      {"force", ProbeKind::force}, {"tip", ProbeKind::tip}, {"volume", ProbeKind::volume}};
   for (const Tbl& p : tables(root, "probe")) {
     ProbeSpec ps;
     if (!p.get("kind")) missing(p, "kind");
@@ -888,10 +888,12 @@ Scene Reader::convert(toml::table& doc) {
     const Names point_keys{"point"};
     const Names force_keys{"body", "component"};
     const Names tip_keys{"start", "end", "min_neighbours"};
-    const Names own = line                        ? line_keys
-                      : ps.kind == ProbeKind::force ? force_keys
-                      : ps.kind == ProbeKind::tip   ? tip_keys
-                                                    : point_keys;
+    const Names box_keys{"start", "end"};
+    const Names own = line                          ? line_keys
+                      : ps.kind == ProbeKind::force  ? force_keys
+                      : ps.kind == ProbeKind::tip    ? tip_keys
+                      : ps.kind == ProbeKind::volume ? box_keys
+                                                     : point_keys;
     check_keys(p, concat({"kind", "name"}, own),
                concat(concat(concat(line_keys, point_keys), force_keys), {"min_neighbours"}),
                fmt::format("by a kind = '{}' probe", to_string(ps.kind)));
@@ -924,6 +926,14 @@ Scene Reader::convert(toml::table& doc) {
                fmt::format("expected a whole number of fluid neighbours within 2 dp (0: the default), got {}", *k));
         ps.min_neighbours = int(*k);
       }
+    } else if (ps.kind == ProbeKind::volume) {
+      ps.start = req_vec3(p, "start", "m", note);
+      ps.end = req_vec3(p, "end", "m", note);
+      for (int a = 0; a < 3; ++a)
+        if (ps.start[a] == ps.end[a] && !(a == 1 && sc.domain.dim == 2))
+          fail(p.get("end"), p.key("end"),
+               fmt::format("expected end != start in {}: a volume probe's box needs a size in every axis{}", "xyz"[a],
+                           sc.domain.dim == 2 ? " but y" : ""));
     } else if (ps.kind == ProbeKind::force) {
       ps.body = req_string(p, "body", note);
       if (!contains(body_names, ps.body))

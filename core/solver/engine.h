@@ -121,6 +121,21 @@ struct CountOut {
   BREACH_HD void operator()(int i) const { flag[i] = code_of(pos[i]) == kOut ? 1 : 0; }
 };
 
+// The volume probe's flag (Engine::count_fluid): 1 for a fluid particle inside the closed box
+// [lo, hi], 0 otherwise.
+struct FluidInBox {
+  const Real4* pos;
+  Vec3 lo, hi;
+  std::int32_t* flag;
+  BREACH_HD void operator()(int i) const {
+    const Real4 p = pos[i];
+    flag[i] = is_fluid(code_of(p)) && p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z &&
+                      p.z <= hi.z
+                  ? 1
+                  : 0;
+  }
+};
+
 // Initial density: hydrostatic fluid (rho0 (1 + rho0 g (z_s - z)/B)^(1/gamma)); boundary
 // particles that touch fluid get the same profile (floored at rho0) so that DBC walls start
 // in balance with the column instead of being compressed in the first steps.
@@ -607,6 +622,13 @@ class Engine final : public EngineBase {
 
   std::int64_t count_out() override {
     Exec::for_each(n_, passes::CountOut{pos_.data(), flags_.data()});
+    return Exec::reduce_sum(flags_.data(), n_, reduce_scratch_);
+  }
+
+  std::int64_t count_fluid(const Vec3d& a, const Vec3d& b) override {
+    const Vec3 lo{real(std::min(a[0], b[0])), real(std::min(a[1], b[1])), real(std::min(a[2], b[2]))};
+    const Vec3 hi{real(std::max(a[0], b[0])), real(std::max(a[1], b[1])), real(std::max(a[2], b[2]))};
+    Exec::for_each(n_, passes::FluidInBox{pos_.data(), lo, hi, flags_.data()});
     return Exec::reduce_sum(flags_.data(), n_, reduce_scratch_);
   }
 

@@ -511,6 +511,8 @@ const BadCase kBadCases[] = {
      "'distance' mirrors DBC wall velocities"},
     {"fda_rate_without_fda.toml", {}, nullptr, 17, "physics.fda_rate",
      "'dualsphysics-nn' changes the pairwise (FDA) shear rate; set physics.shear_rate = 'fda'"},
+    {"probe_volume_flat_box.toml", {}, nullptr, 19, "probe[0].end",
+     "expected end != start in z: a volume probe's box needs a size in every axis"},
     {"wall_viscous_rest_with_ghost.toml", {}, nullptr, 17, "physics.wall_viscous_velocity",
      "'rest' changes the mirrored wall velocity of the viscous terms (boundary 'dbc', or 'mdbc' with mdbc_slip = "
      "'density'); boundary 'ghost' takes its walls' viscous velocity from the fluid"},

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -86,16 +89,36 @@ TEST(Probes, TipIsTheFurthestFluidWithNeighbours) {
   EXPECT_NEAR(tip_position(pos, Vec3d{0.9, -0.1, 0.0}, Vec3d{1.1, 0.1, 0.05}, r, 3), 0.9, 1e-6);
 }
 
+// The study scene at dp = 20 mm, 0.8 s after the gate starts to rise, the gel spreading into
+// the channel: one engine for the tests of the backend's probe passes below.
+class StudySceneAt0p8s : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = std::make_unique<Scene>(read_scene(testing::case_path("gate3d_carbopol_study.toml"),
+                                                {"run.dp=0.02", "output.snapshot_interval=0"}));
+    const ParticleSet ps = build_particles(*scene_);
+    n_fluid_ = static_cast<std::int64_t>(ps.n_fluid);
+    engine_ = make_engine("cpu", make_setup(*scene_, ps), ps);
+    while (engine_->time() < 0.8) engine_->step();
+  }
+  static void TearDownTestSuite() {
+    engine_.reset();
+    scene_.reset();
+  }
+  static std::unique_ptr<Scene> scene_;
+  static std::unique_ptr<EngineBase> engine_;
+  static std::int64_t n_fluid_;
+};
+std::unique_ptr<Scene> StudySceneAt0p8s::scene_;
+std::unique_ptr<EngineBase> StudySceneAt0p8s::engine_;
+std::int64_t StudySceneAt0p8s::n_fluid_ = 0;
+
 // The backend's tip (EngineBase::tip, one pass and a reduction) against the host search on the
-// same state: the study scene at dp = 20 mm, 0.8 s after the gate starts to rise, the gel
-// spreading into the channel, for three boxes (the channel's lowest 5 cm, the whole tank, the channel measured
+// same state, for three boxes (the channel's lowest 5 cm, the whole tank, the channel measured
 // from its far end) and three neighbour counts.
-TEST(Probes, EngineTipMatchesTheHostSearch) {
-  const Scene scene = read_scene(testing::case_path("gate3d_carbopol_study.toml"),
-                                 {"run.dp=0.02", "output.snapshot_interval=0"});
-  const ParticleSet ps = build_particles(scene);
-  auto engine = make_engine("cpu", make_setup(scene, ps), ps);
-  while (engine->time() < 0.8) engine->step();
+TEST_F(StudySceneAt0p8s, EngineTipMatchesTheHostSearch) {
+  const Scene& scene = *scene_;
+  EngineBase* engine = engine_.get();
   const HostSnapshot snap = engine->snapshot();
   const double r = 2 * scene.run.dp;
   const std::vector<std::pair<Vec3d, Vec3d>> boxes = {
@@ -110,6 +133,43 @@ TEST(Probes, EngineTipMatchesTheHostSearch) {
               engine->tip(boxes[2].first, boxes[2].second, r, 6));
   EXPECT_GT(edge, 0.4);  // the gel is in the channel: the first box is not empty
   EXPECT_THROW(engine->tip(boxes[0].first, boxes[0].second, 10 * scene.run.dp, 6), std::invalid_argument);
+}
+
+// The volume probe's count (EngineBase::count_fluid, one pass and a reduction) against a count
+// of the snapshot's fluid on the host, for boxes given corner-first and corner-last; and the
+// reservoir's box and the channel's, split under the gate, add up to every fluid
+// particle, none of which has left the domain.
+TEST_F(StudySceneAt0p8s, EngineVolumeCountSplitsTheFluidExactly) {
+  const Scene& scene = *scene_;
+  EngineBase* engine = engine_.get();
+  const HostSnapshot snap = engine->snapshot();
+  auto host_count = [&](const Vec3d& a, const Vec3d& b) {
+    std::int64_t n = 0;
+    for (const Real4& p : snap.position) {
+      if (!is_fluid(code_of(p))) continue;
+      const double x[3] = {p.x, p.y, p.z};
+      bool in = true;
+      for (int k = 0; k < 3; ++k) in = in && x[k] >= std::min(a[k], b[k]) && x[k] <= std::max(a[k], b[k]);
+      n += in ? 1 : 0;
+    }
+    return n;
+  };
+  const Vec3d lo = scene.domain.min, hi = scene.domain.max;
+  // Split off the gate's mid-plane x = 0.315 m, where the gel squeezed under it sits.
+  const Vec3d up_hi{0.3123, hi[1], hi[2]}, down_lo{0.312301, lo[1], lo[2]};
+  const std::int64_t up = engine->count_fluid(lo, up_hi), down = engine->count_fluid(hi, down_lo);
+  EXPECT_EQ(up, host_count(lo, up_hi));
+  EXPECT_EQ(down, host_count(down_lo, hi));
+  const Vec3d a{0.34, 0.0, 0.0}, b{1.5, 0.3, 0.05};  // the tip probe's box
+  EXPECT_EQ(engine->count_fluid(a, b), host_count(a, b));
+  EXPECT_EQ(engine->count_fluid(b, a), host_count(a, b));
+  EXPECT_EQ(engine->count_out(), 0);
+  EXPECT_EQ(up + down, n_fluid_);
+  EXPECT_EQ(engine->count_fluid(lo, hi), n_fluid_);
+  std::printf("at %.2f s: %lld of %lld gel particles past x = 0.3123 m\n", engine->time(),
+              static_cast<long long>(down), static_cast<long long>(n_fluid_));
+  EXPECT_GT(down, n_fluid_ / 20);  // the gate is 0.14 m up: gel has passed under it
+  EXPECT_LT(down, n_fluid_);
 }
 
 // The tip probe in a run: the 2D Koshizuka & Oka column at dp = 0.02 m after 0.3 s, a front
@@ -137,6 +197,47 @@ TEST(Probes, TipAgreesWithTheFrontLineOnAThickFront) {
   const double front = last(scene.probes[0].name), tip = last("tip");
   std::printf("K&O at 0.3 s, dp 0.02 m: front line %.4f m, tip %.4f m\n", front, tip);
   EXPECT_NEAR(tip, front, 2 * 0.02);
+}
+
+// The volume probe in a run: the 2D Koshizuka & Oka column at dp = 0.04 m to 0.3 s. The box
+// over the whole tank holds the column's 1 m x 2 m (m^2 per metre of depth, the particles'
+// m / rho0 = dp^2 each) at every row, and the part beyond the column's initial face at
+// x = 1 m, 0 at the start, grows as the front runs out.
+TEST(Probes, VolumeProbeInARunHoldsTheColumnsArea) {
+  const std::vector<std::string> sets = {
+      "run.dp=0.04", "run.t_end=0.3", "output.snapshot_interval=0",
+      "probe.2.kind=volume", "probe.2.name=tank", "probe.2.start=[0.0,0.0,0.0]", "probe.2.end=[4.0,0.0,3.0]",
+      "probe.3.kind=volume", "probe.3.name=released", "probe.3.start=[1.01,0.0,0.0]", "probe.3.end=[4.0,0.0,3.0]"};
+  const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"), sets);
+  RunOptions opt;
+  opt.out_dir = testing::temp_dir("volume_probe_ko");
+  opt.backend = "cpu";
+  opt.quiet = true;
+  const RunResult r = run_scene(scene, opt, scene_probes());
+  ASSERT_TRUE(r.completed) << r.error;
+  auto series = [&](const std::string& name) {
+    std::ifstream f(opt.out_dir + "/probes/" + name + ".csv");
+    std::string line, header;
+    std::vector<double> v;
+    while (std::getline(f, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      if (header.empty()) {
+        header = line;
+        continue;
+      }
+      v.push_back(std::stod(line.substr(line.find(',') + 1)));
+    }
+    EXPECT_EQ(header, "time_s,volume_m2") << name;
+    return v;
+  };
+  const std::vector<double> tank = series("tank"), released = series("released");
+  ASSERT_GE(tank.size(), 10u);
+  ASSERT_EQ(released.size(), tank.size());
+  for (const double v : tank) EXPECT_NEAR(v, 2.0, 1e-9);
+  EXPECT_NEAR(released.front(), 0.0, 1e-12);
+  std::printf("K&O at 0.3 s, dp 0.04 m: %.4f m^2 of 2 beyond x = 1.01 m\n", released.back());
+  EXPECT_GT(released.back(), 0.1);
+  EXPECT_LT(released.back(), 1.0);
 }
 
 }  // namespace
