@@ -6,7 +6,7 @@
 # module in MODULES (default "dbc mdbc ghost"; validation/module_sets.sh). Runs complete in
 # RUNS_DIR (default runs/paper_sweep) are skipped, so an interrupted sweep continues where it
 # stopped. Then paper/sweep_report.py writes the table and figures into OUT (default
-# paper/results/sweep).
+# paper/results/sweep), and paper/gate_release.py the gate's share of the early flow.
 # Environment: BREACH (the executable; default BUILD_DIR/breach), BACKEND (cpu | cuda |
 # auto, default auto), DP (default 0.004 m, the paper's; the CPU affords 0.02 in 3 s of
 # simulated time per minute of wall time), T_END (default the scene's 3 s), FRONT_Z (the front
@@ -95,4 +95,9 @@ for m in $MODULES; do
 done
 [ "${CHECK:-0}" = 1 ] && exit $status
 ${PYTHON:-python3} paper/sweep_report.py --runs "$R" --out "$OUT" --modules $MODULES --rows $ROWS
+# The gate's share of the early flow (paper/gate_release.py), from the best rows and walls_rest
+# of the runs that have the scene's volume probe (session 34 on).
+if [ -f "$R/best_dbc/probes/passed_gate.csv" ]; then
+  ${PYTHON:-python3} paper/gate_release.py --runs "$R" --out "$OUT" > /dev/null || status=1
+fi
 exit $status

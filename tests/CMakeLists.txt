@@ -109,6 +109,17 @@ add_test(NAME paper.sweep_report_regenerates_the_tables
                  diff $2/gpu/sweep.csv paper/results/sweep-gpu-2026-12-24-s33/sweep.csv"
           ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper_report)
 set_tests_properties(paper.sweep_report_regenerates_the_tables PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+# paper/gate_release.py splits a tip's lag into the gate's share and the channel's: on made-up
+# runs, a delayed release goes to the first and a braked tip to the second; and it regenerates
+# the committed tables of session 34's CPU runs to the byte.
+add_test(NAME paper.gate_release_splits_a_delay_and_a_brake
+  COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib' 2>/dev/null && py=$c && break; done; \
+                 [ -n \"$py\" ] || exit 77; cd $1 && $py paper/test_gate_release.py && \
+                 $py paper/gate_release.py --runs paper/results/gate-release-cpu-dp20mm/runs --out $2 > /dev/null && \
+                 diff $2/gate_release.md paper/results/gate-release-cpu-dp20mm/gate_release.md && \
+                 diff $2/gate_release.csv paper/results/gate-release-cpu-dp20mm/gate_release.csv"
+          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gate_release)
+set_tests_properties(paper.gate_release_splits_a_delay_and_a_brake PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # A one-step smoke run of every scene in cases/ (STYLE.md 15c).
 file(GLOB BREACH_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
 foreach(case ${BREACH_CASES})
