@@ -249,5 +249,23 @@ void BM_TipProbe(benchmark::State& state) {
 }
 BENCHMARK(BM_TipProbe)->Arg(8)->Unit(benchmark::kMillisecond);
 
+// The volume probe (Engine::count_fluid: a flag per particle and one sum) on the same scene
+// and dp, with the study scene's box passed_gate (the channel downstream of the gate). The
+// counter fluid_in_box is 0: at the start all the gel is behind the gate.
+void BM_VolumeProbe(benchmark::State& state) {
+  const Scene scene = read_scene(std::string(BREACH_SOURCE_DIR) + "/cases/gate3d_carbopol_study.toml",
+                                 {"run.dp=" + std::to_string(state.range(0) / 1000.0)});
+  const ParticleSet ps = build_particles(scene);
+  Engine<CpuExec> engine(make_setup(scene, ps), ps);
+  std::int64_t n = 0;
+  for (auto _ : state) {
+    n = engine.count_fluid({0.33, 0.0, 0.0}, {1.5, 0.3, 0.25});
+    benchmark::DoNotOptimize(n);
+  }
+  state.counters["fluid_in_box"] = double(n);
+  state.SetItemsProcessed(state.iterations() * int64_t(ps.size()));
+}
+BENCHMARK(BM_VolumeProbe)->Arg(8)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace breach
