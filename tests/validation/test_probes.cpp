@@ -172,6 +172,19 @@ TEST_F(StudySceneAt0p8s, EngineVolumeCountSplitsTheFluidExactly) {
   EXPECT_LT(down, n_fluid_);
 }
 
+// Runs the 2D Koshizuka & Oka column on the CPU with the overrides `sets`, into a fresh
+// temporary folder named `dir`; returns the folder.
+std::string run_ko(const std::vector<std::string>& sets, const std::string& dir) {
+  const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"), sets);
+  RunOptions opt;
+  opt.out_dir = testing::temp_dir(dir);
+  opt.backend = "cpu";
+  opt.quiet = true;
+  const RunResult r = run_scene(scene, opt, scene_probes());
+  EXPECT_TRUE(r.completed) << r.error;
+  return opt.out_dir;
+}
+
 // The tip probe in a run: the 2D Koshizuka & Oka column at dp = 0.02 m after 0.3 s, a front
 // many dp thick. There the edge particle and the front line's kernel-sum crossing (3 cm up,
 // threshold 0.4, which lies about half a dp beyond the last particles) agree within 2 dp:
@@ -180,21 +193,15 @@ TEST(Probes, TipAgreesWithTheFrontLineOnAThickFront) {
   const std::vector<std::string> sets = {
       "run.dp=0.02", "run.t_end=0.3", "output.snapshot_interval=0",
       "probe.2.kind=tip", "probe.2.name=tip", "probe.2.start=[0.0,0.0,0.0]", "probe.2.end=[4.0,0.0,0.2]"};
-  const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"), sets);
-  RunOptions opt;
-  opt.out_dir = testing::temp_dir("tip_probe_ko");
-  opt.backend = "cpu";
-  opt.quiet = true;
-  const RunResult r = run_scene(scene, opt, scene_probes());
-  ASSERT_TRUE(r.completed) << r.error;
+  const std::string out = run_ko(sets, "tip_probe_ko");
   auto last = [&](const std::string& name) {
-    std::ifstream f(opt.out_dir + "/probes/" + name + ".csv");
+    std::ifstream f(out + "/probes/" + name + ".csv");
     std::string line, l;
     while (std::getline(f, line))
       if (!line.empty() && line[0] != '#') l = line;
     return std::stod(l.substr(l.find(',') + 1));
   };
-  const double front = last(scene.probes[0].name), tip = last("tip");
+  const double front = last("front"), tip = last("tip");
   std::printf("K&O at 0.3 s, dp 0.02 m: front line %.4f m, tip %.4f m\n", front, tip);
   EXPECT_NEAR(tip, front, 2 * 0.02);
 }
@@ -208,15 +215,9 @@ TEST(Probes, VolumeProbeInARunHoldsTheColumnsArea) {
       "run.dp=0.04", "run.t_end=0.3", "output.snapshot_interval=0",
       "probe.2.kind=volume", "probe.2.name=tank", "probe.2.start=[0.0,0.0,0.0]", "probe.2.end=[4.0,0.0,3.0]",
       "probe.3.kind=volume", "probe.3.name=released", "probe.3.start=[1.01,0.0,0.0]", "probe.3.end=[4.0,0.0,3.0]"};
-  const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"), sets);
-  RunOptions opt;
-  opt.out_dir = testing::temp_dir("volume_probe_ko");
-  opt.backend = "cpu";
-  opt.quiet = true;
-  const RunResult r = run_scene(scene, opt, scene_probes());
-  ASSERT_TRUE(r.completed) << r.error;
+  const std::string out = run_ko(sets, "volume_probe_ko");
   auto series = [&](const std::string& name) {
-    std::ifstream f(opt.out_dir + "/probes/" + name + ".csv");
+    std::ifstream f(out + "/probes/" + name + ".csv");
     std::string line, header;
     std::vector<double> v;
     while (std::getline(f, line)) {
