@@ -12,7 +12,9 @@ time, at the measured times of
     series and the metric of tests/validation/test_dambreak_koshizuka.cpp), and of
   - validation/data/KoshizukaOka1996_front_dimensionless_via_PySPH.csv (8 points after T = 0,
     t = T sqrt(L / (2 g)), x = Z L with L = 1 m),
-and the signed error at each DualSPHysics point. DIR/ko_release_front.png plots the fronts with
+and the signed error at each DualSPHysics point. Runs with a volume probe probes/passed.csv
+(the water past the gate's downstream face, validation/scripts/ko_release_study.sh) add the
+volume passed at PASSED_TIMES (m^2 per metre; the column holds 2). DIR/ko_release_front.png plots the fronts with
 both series and the tank's end wall (x = 4 m); a label's ", dp ..." suffix draws the run dashed
 in the colour of the same label without it. Needs numpy and matplotlib.
 """
@@ -34,6 +36,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, "..", "data")
 G = 9.81
 L = 1.0
+PASSED_TIMES = (0.2, 0.3, 0.5)  # s
 
 
 def read_series(path):
@@ -72,9 +75,16 @@ def main():
         front = read_series(os.path.join(path, "probes", a.probe + ".csv"))
         e_d = errors(front[:, 0], front[:, 1], dsph[:, 0], dsph[:, 1])
         e_p = errors(front[:, 0], front[:, 1], t_py, x_py)
+        passed_csv = os.path.join(path, "probes", "passed.csv")
+        passed = [float("nan")] * len(PASSED_TIMES)
+        if os.path.exists(passed_csv):
+            v = read_series(passed_csv)
+            passed = list(np.interp(PASSED_TIMES, v[:, 0], v[:, 1]))
         rows.append([label, 100 * np.mean(abs(e_d)), 100 * np.max(abs(e_d)),
-                     100 * np.mean(abs(e_p)), 100 * np.max(abs(e_p))] + list(100 * e_d))
-        print(f"{label:34s} {rows[-1][1]:8.2f}% {rows[-1][2]:6.2f}% {rows[-1][3]:9.2f}% {rows[-1][4]:6.2f}%")
+                     100 * np.mean(abs(e_p)), 100 * np.max(abs(e_p))] + list(100 * e_d) + passed)
+        print(f"{label:34s} {rows[-1][1]:8.2f}% {rows[-1][2]:6.2f}% {rows[-1][3]:9.2f}% {rows[-1][4]:6.2f}%"
+              + ("" if passed[0] != passed[0] else
+                 "   passed the gate: " + ", ".join(f"{p:.3f} m^2 at {t:g} s" for p, t in zip(passed, PASSED_TIMES))))
         print("    signed error at each DualSPHysics point (%): " + " ".join(f"{v:+.1f}" for v in 100 * e_d))
         key, _, finer = label.partition(", dp ")
         colour = colours.setdefault(key, f"C{len(colours) % 10}")
@@ -92,9 +102,9 @@ def main():
         f.write("# Koshizuka & Oka (1996); e_t<k>_pct = signed error at the k-th time of the DualSPHysics series\n")
         w = csv.writer(f)
         w.writerow(["run", "mre_dsph_pct", "max_dsph_pct", "mre_pysph_pct", "max_pysph_pct"]
-                   + [f"e_t{k}_pct" for k in range(len(dsph))])
+                   + [f"e_t{k}_pct" for k in range(len(dsph))] + [f"passed_{t:g}s_m2" for t in PASSED_TIMES])
         for r in rows:
-            w.writerow([r[0]] + [f"{v:.3f}" for v in r[1:]])
+            w.writerow([r[0]] + ["" if v != v else f"{v:.3f}" for v in r[1:]])
     return 0
 
 

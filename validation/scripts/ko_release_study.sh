@@ -15,6 +15,9 @@
 #   (defaults build, runs/ko_release, validation/results/cpu-2026-12-21/ko_release);
 #   runs that already have a summary.json are kept. FINE=1 adds the instant release (DBC and
 #   mDBC) and the gate at 3 and 6 m/s at dp = 0.01 m (DualSPHysics' own dp; about 5 min each on 2 threads).
+#   INSTANT_MODULES (default "dbc mdbc ghost"), GATE_MODULES (the gate's and the walls' module,
+#   default dbc), SPEEDS (default "1.5 3 6 12 24"), FINE_INSTANT_MODULES (default "dbc mdbc")
+#   and FINE_SPEEDS (default "3 6") choose the runs (session 34: the gate behind mDBC walls).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
@@ -32,25 +35,34 @@ run() {  # name scene --set...
 gate() {  # name V --set...: the gate scene lifted at V m/s, stopped 3 m up
   local name=$1 v=$2; shift 2
   run "$name" cases/dambreak2d_koshizuka_gate.toml --set "body.0.motion.0.velocity=[0,0,$v]" \
-    --set body.0.motion.0.stop=$($py -c "print(3.0 / $v)") "$@"
+    --set body.0.motion.0.stop=$($py -c "print(3.0 / $v)") "${passed[@]/#probe.N/probe.1}" "$@"
 }
+# The water past the gate's downstream face (x = 1.04 m; a volume probe, m^2 per metre),
+# probe 1 of the gate scene and probe 2 of the instant one (runs before session 34 lack it).
+passed=(--set probe.N.kind=volume --set probe.N.name=passed --set "probe.N.start=[1.05,0.0,-0.1]"
+        --set "probe.N.end=[4.1,0.0,6.0]")
 labels=()
-for b in dbc mdbc ghost; do
-  run instant_$b cases/dambreak2d_koshizuka.toml --set physics.boundary=$b
+for b in ${INSTANT_MODULES:-dbc mdbc ghost}; do
+  run instant_$b cases/dambreak2d_koshizuka.toml --set physics.boundary=$b "${passed[@]/#probe.N/probe.2}"
   labels+=("$runs/instant_$b:instant release, $b")
 done
-for v in 1.5 3 6 12 24; do
-  gate gate_${v}_dbc $v
-  labels+=("$runs/gate_${v}_dbc:gate at $v m/s, dbc")
+for b in ${GATE_MODULES:-dbc}; do
+  for v in ${SPEEDS:-1.5 3 6 12 24}; do
+    gate gate_${v}_$b $v --set physics.boundary=$b
+    labels+=("$runs/gate_${v}_$b:gate at $v m/s, $b")
+  done
 done
 if [ "${FINE:-0}" = 1 ]; then
-  run instant_dbc_dp10 cases/dambreak2d_koshizuka.toml --set run.dp=0.01
-  labels+=("$runs/instant_dbc_dp10:instant release, dbc, dp 0.01 m")
-  run instant_mdbc_dp10 cases/dambreak2d_koshizuka.toml --set run.dp=0.01 --set physics.boundary=mdbc
-  labels+=("$runs/instant_mdbc_dp10:instant release, mdbc, dp 0.01 m")
-  for v in 3 6; do
-    gate gate_${v}_dbc_dp10 $v --set run.dp=0.01
-    labels+=("$runs/gate_${v}_dbc_dp10:gate at $v m/s, dbc, dp 0.01 m")
+  for b in ${FINE_INSTANT_MODULES:-dbc mdbc}; do
+    run instant_${b}_dp10 cases/dambreak2d_koshizuka.toml --set run.dp=0.01 --set physics.boundary=$b \
+      "${passed[@]/#probe.N/probe.2}"
+    labels+=("$runs/instant_${b}_dp10:instant release, $b, dp 0.01 m")
+  done
+  for b in ${GATE_MODULES:-dbc}; do
+    for v in ${FINE_SPEEDS:-3 6}; do
+      gate gate_${v}_${b}_dp10 $v --set run.dp=0.01 --set physics.boundary=$b
+      labels+=("$runs/gate_${v}_${b}_dp10:gate at $v m/s, $b, dp 0.01 m")
+    done
   done
 fi
 $py validation/scripts/ko_release_report.py --out "$out" "${labels[@]}"
