@@ -97,7 +97,8 @@ def main():
     rows = []
     for n, r in runs.items():
         rec = {"run": n, "label": LABEL.get(n, n), "dp_m": r["summary"]["dp_m"], "fill_m3": r["fill"],
-               "wall_s": r["summary"]["wall_seconds"], "steps": r["summary"]["steps"]}
+               "wall_s": r["summary"]["wall_seconds"], "steps": r["summary"]["steps"],
+               "device": r["summary"].get("device", "?")}
         for lev in LEVELS:
             rec[f"t_{int(lev * 100)}pct_s"] = first_time(r["t"], np.maximum.accumulate(r["f"]), lev)
         for t in TIMES:
