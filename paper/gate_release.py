@@ -6,9 +6,10 @@
 
 RUNS_DIR/<name> are `breach run`s of cases/gate3d_carbopol_study.toml (paper/sweep.sh makes
 them) with its volume probe probes/passed_gate.csv (the gel downstream of the gate's
-downstream face x = 0.33 m, as the volume it fills at rest density, m^3) and its tip probe
+downstream face x = 0.33 m, as the volume it fills at rest density, m^3; m^2 per metre in 2D,
+cases/gate2d_carbopol_study.toml) and its tip probe
 probes/tip.csv (the leading edge, m from the back wall). summary.json gives the fill's volume
-(fluid particles x dp^3) and the wall time.
+(fluid particles x dp^3, or dp^2 in 2D) and the wall time.
 
 The study blamed its early-flow mismatch on the moving gate's boundary particles. A wall
 module can slow the front in two ways: by holding gel back at the gate (less has passed by a
@@ -19,6 +20,8 @@ splits the tip's lag dX = X_run(t) - X_base(t) into:
            run has passed at t: how far the base run's tip was behind when it had released as
            little (the gate's share);
   channel  the rest, dX - release: the lag at equal released volume (the bed's share).
+Where the base run's release has nearly stopped at t* (under MIN_RATE of the fill per second),
+t* is ill-defined and the split is left out. Values past a run's last probe time are left out.
 
 Writes OUT/gate_release.md, OUT/gate_release.csv and OUT/gate_release.png (passed volume
 against time, the tip against time, the tip against the passed volume). Needs numpy and
@@ -42,6 +45,7 @@ from plot_series import read_csv  # noqa: E402
 
 TIMES = (0.5, 1.0, 1.5, 2.0, 3.0)  # s; the gate rises until 1.4 s
 LEVELS = (0.1, 0.25, 0.5)          # fractions of the fill passed
+MIN_RATE = 0.01                    # 1/s: the base run's release rate below which t* is not used
 LABEL = {"best_dbc": "DBC", "best_mdbc": "mDBC", "best_ghost": "ghost", "walls_rest_dbc": "DBC, walls at rest"}
 
 
@@ -49,14 +53,20 @@ def load(runs_dir, name):
     d = os.path.join(runs_dir, name)
     try:
         sm = json.load(open(os.path.join(d, "summary.json")))
-        _, _, tv, vv, _ = read_csv(os.path.join(d, "probes", "passed_gate.csv"))
+        _, v_name, tv, vv, _ = read_csv(os.path.join(d, "probes", "passed_gate.csv"))
         _, _, tt, xt, _ = read_csv(os.path.join(d, "probes", "tip.csv"))
     except OSError as e:
         print(f"gate_release: {d}: {e.strerror} ({e.filename}), left out", file=sys.stderr)
         return None
-    fill = sm["particles"]["fluid"] * sm["dp_m"] ** 3
+    # The fill: m / rho0 = dp^dim a particle (volume_m2, per metre of depth, in 2D).
+    fill = sm["particles"]["fluid"] * sm["dp_m"] ** (2 if v_name.endswith("_m2") else 3)
     return {"summary": sm, "fill": fill, "t": np.asarray(tv, float), "f": np.asarray(vv, float) / fill,
             "tt": np.asarray(tt, float), "x": np.asarray(xt, float)}
+
+
+def at(t, ts, vs):
+    """vs at time t, linear between samples; nan past the series' end (a run stopped early)."""
+    return float(np.interp(t, ts, vs)) if len(ts) and t <= ts[-1] + 1e-9 else float("nan")
 
 
 def first_time(t, f, level):
@@ -88,11 +98,18 @@ def main():
     base = runs[a.base]
     # The base run's tip as a function of its passed fraction: the fraction rises (gel flows
     # back only in splashes), so its running maximum maps each fraction to its first time.
-    fb = np.maximum.accumulate(base["f"])
+    # Where the base run's release has nearly stopped (below MIN_RATE), t* is ill-defined: the
+    # split is left out (nan) there.
+    fb = np.fmax.accumulate(base["f"])
 
     def base_tip_at_fraction(frac):
         t_star = first_time(base["t"], fb, frac)
-        return float(np.interp(t_star, base["tt"], base["x"])) if t_star == t_star else float("nan")
+        if t_star != t_star:
+            return float("nan")
+        rate = (at(t_star + 0.05, base["t"], fb) - at(max(t_star - 0.05, 0.0), base["t"], fb)) / 0.1
+        if not rate >= MIN_RATE:
+            return float("nan")
+        return at(t_star, base["tt"], base["x"])
 
     rows = []
     for n, r in runs.items():
@@ -100,11 +117,11 @@ def main():
                "wall_s": r["summary"]["wall_seconds"], "steps": r["summary"]["steps"],
                "device": r["summary"].get("device", "?")}
         for lev in LEVELS:
-            rec[f"t_{int(lev * 100)}pct_s"] = first_time(r["t"], np.maximum.accumulate(r["f"]), lev)
+            rec[f"t_{int(lev * 100)}pct_s"] = first_time(r["t"], np.fmax.accumulate(r["f"]), lev)
         for t in TIMES:
-            f = float(np.interp(t, r["t"], r["f"]))
-            x = float(np.interp(t, r["tt"], r["x"]))
-            xb = float(np.interp(t, base["tt"], base["x"]))
+            f = at(t, r["t"], r["f"])
+            x = at(t, r["tt"], r["x"])
+            xb = at(t, base["tt"], base["x"])
             rel = base_tip_at_fraction(f) - xb if n != a.base else 0.0
             rec[f"passed_{t:g}s"] = f
             rec[f"tip_{t:g}s_m"] = x
@@ -123,7 +140,7 @@ def main():
     md = [f"# The gate's share of the early flow (dp = {dp * 1000:g} mm, {dev})", "",
           f"Made by `python3 paper/gate_release.py --runs {a.runs} --out OUT` from the runs' "
           "probes/passed_gate.csv (the gel past the gate's downstream face x = 0.33 m) and probes/tip.csv. "
-          "Fractions are of the fill (fluid particles x dp^3). The gate rises at 0.17 m/s until 1.4 s.", "",
+          "Fractions are of the fill (fluid particles x dp^dim). The gate rises at 0.17 m/s until 1.4 s.", "",
           "## Gel passed under the gate (fraction of the fill), and when", "",
           "| run | " + " | ".join(f"{t:g} s" for t in TIMES) + " | " +
           " | ".join(f"t({int(lev * 100)} %)" for lev in LEVELS) + " | wall s |",

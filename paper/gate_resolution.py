@@ -37,11 +37,13 @@ def main():
     for d in a.dirs:
         for r in csv.DictReader(open(os.path.join(d, "gate_release.csv"))):
             r["dir"] = d
+            r.setdefault("device", "?")
             rows.append(r)
     runs = [n for n in ORDER if any(r["run"] == n for r in rows)]
     runs += sorted({r["run"] for r in rows} - set(runs))
     label = {r["run"]: r["label"] for r in rows}
     os.makedirs(a.out, exist_ok=True)
+    # The finest dp of the reference run; of two folders with the same dp, the first named.
     ref_rows = sorted((r for r in rows if r["run"] == a.reference), key=lambda r: float(r["dp_m"]))
     ref = (float(ref_rows[0]["tip_3s_m"]), float(ref_rows[0]["dp_m"])) if ref_rows else None
     err = lambda r: 100 * abs(float(r["tip_3s_m"]) - ref[0]) / ref[0] if ref else float("nan")  # noqa: E731

@@ -111,7 +111,7 @@ add_test(NAME paper.sweep_report_regenerates_the_tables
 set_tests_properties(paper.sweep_report_regenerates_the_tables PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # paper/gate_release.py splits a tip's lag into the gate's share and the channel's: on made-up
 # runs, a delayed release goes to the first and a braked tip to the second; and it and
-# paper/gate_resolution.py regenerate the committed tables of session 34's CPU and GPU runs to the byte.
+# paper/gate_resolution.py regenerate the committed tables of session 34's CPU (3D and 2D) and GPU runs to the byte.
 add_test(NAME paper.gate_release_splits_a_delay_and_a_brake
   COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib' 2>/dev/null && py=$c && break; done; \
                  [ -n \"$py\" ] || exit 77; cd $1 && $py paper/test_gate_release.py && \
@@ -122,7 +122,12 @@ add_test(NAME paper.gate_release_splits_a_delay_and_a_brake
                  $py paper/gate_release.py --runs $G/dp3mm/runs --out $2/gpu > /dev/null && \
                  diff $2/gpu/gate_release.md $G/dp3mm/gate_release.md && \
                  $py paper/gate_resolution.py --out $2/res paper/results/gate-release-cpu-dp20mm $G/dp4mm $G/dp3mm $G/dp2p5mm > /dev/null && \
-                 diff $2/res/gate_resolution.md $G/gate_resolution.md"
+                 diff $2/res/gate_resolution.md $G/gate_resolution.md && \
+                 D=paper/results/gate-release-cpu-2d && \
+                 $py paper/gate_release.py --runs $D/dp3mm --out $2/d2 > /dev/null && \
+                 diff $2/d2/gate_release.md $D/dp3mm/gate_release.md && \
+                 $py paper/gate_resolution.py --out $2/d2res $D/dp6mm $D/dp4mm $D/dp3mm > /dev/null && \
+                 diff $2/d2res/gate_resolution.md $D/gate_resolution.md"
           ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gate_release)
 set_tests_properties(paper.gate_release_splits_a_delay_and_a_brake PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # A one-step smoke run of every scene in cases/ (STYLE.md 15c).

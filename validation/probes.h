@@ -20,11 +20,12 @@
 //            coordinate if there is none. Where the layer behind the front is thinner than a
 //            kernel support, the front probe's kernel sum falls below its threshold behind the
 //            edge and reads short; this one does not.
-//  volume    the fluid in the box with corners start and end (closed): its mass over the
-//            reference density rho0, i.e. the volume it fills at rest density (m^3; m^2 per
-//            metre of depth in 2D). Each particle counts whole, as its m / rho0 = dp^dim, so
-//            boxes that split the domain sum to the fluid's volume exactly: a box downstream
-//            of a gate measures what has passed it.
+//  volume    the fluid in the box with corners start and end, half-open (lo <= x < hi in each
+//            axis; in 2D y is not tested): its mass over the reference density rho0, i.e.
+//            the volume it fills at rest density (m^3; m^2 per metre of depth in 2D). Each
+//            particle counts whole, as its m / rho0 = dp^dim, so boxes that split the domain
+//            (sharing faces) sum to the volume of the fluid still in it exactly: a box
+//            downstream of a gate measures what has passed it.
 // Thresholds default to 0.5 in 3D and 0.4 in 2D (DualSPHysics' gauges). Each probe writes
 // DIR/probes/<name>.csv with header time_s,<quantity>.
 #pragma once

@@ -121,16 +121,17 @@ struct CountOut {
   BREACH_HD void operator()(int i) const { flag[i] = code_of(pos[i]) == kOut ? 1 : 0; }
 };
 
-// The volume probe's flag (Engine::count_fluid): 1 for a fluid particle inside the closed box
-// [lo, hi], 0 otherwise.
+// The volume probe's flag (Engine::count_fluid): 1 for a fluid particle inside the half-open
+// box lo <= x < hi (each axis), 0 otherwise. Half-open, so that boxes sharing a face count a
+// particle on it once.
 struct FluidInBox {
   const Real4* pos;
   Vec3 lo, hi;
   std::int32_t* flag;
   BREACH_HD void operator()(int i) const {
     const Real4 p = pos[i];
-    flag[i] = is_fluid(code_of(p)) && p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y && p.z >= lo.z &&
-                      p.z <= hi.z
+    flag[i] = is_fluid(code_of(p)) && p.x >= lo.x && p.x < hi.x && p.y >= lo.y && p.y < hi.y && p.z >= lo.z &&
+                      p.z < hi.z
                   ? 1
                   : 0;
   }
@@ -626,8 +627,16 @@ class Engine final : public EngineBase {
   }
 
   std::int64_t count_fluid(const Vec3d& a, const Vec3d& b) override {
-    const Vec3 lo{real(std::min(a[0], b[0])), real(std::min(a[1], b[1])), real(std::min(a[2], b[2]))};
-    const Vec3 hi{real(std::max(a[0], b[0])), real(std::max(a[1], b[1])), real(std::max(a[2], b[2]))};
+    // The bounds as the smallest reals at or above them, so that the test on the positions
+    // (reals) is the test lo <= x < hi in double; in 2D y is not tested.
+    auto up = [](double v) {
+      real r = real(v);
+      if (double(r) < v) r = std::nextafter(r, std::numeric_limits<real>::infinity());
+      return r;
+    };
+    Vec3 lo{up(std::min(a[0], b[0])), up(std::min(a[1], b[1])), up(std::min(a[2], b[2]))};
+    Vec3 hi{up(std::max(a[0], b[0])), up(std::max(a[1], b[1])), up(std::max(a[2], b[2]))};
+    if (s_.dim == 2) lo.y = -std::numeric_limits<real>::infinity(), hi.y = std::numeric_limits<real>::infinity();
     Exec::for_each(n_, passes::FluidInBox{pos_.data(), lo, hi, flags_.data()});
     return Exec::reduce_sum(flags_.data(), n_, reduce_scratch_);
   }

@@ -49,8 +49,9 @@ class EngineBase {
   // backend; one number comes back.
   virtual double tip(const Vec3d& start, const Vec3d& end, double radius, int min_neighbours) = 0;
   virtual std::int64_t count_out() = 0;
-  // Fluid particles inside the closed box with corners a and b (the volume probe,
-  // validation/probes.h). One pass and one reduction on the backend.
+  // Fluid particles in the domain inside the box with corners a and b, half-open: lo <= x < hi
+  // in each axis (in 2D, y is not tested). The volume probe (validation/probes.h). One pass
+  // and one reduction on the backend.
   virtual std::int64_t count_fluid(const Vec3d& a, const Vec3d& b) = 0;
   // Force of the fluid on the body named by the scene's force probes (zero without one).
   virtual Vec3d body_force() = 0;

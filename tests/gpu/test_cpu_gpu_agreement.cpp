@@ -69,21 +69,31 @@ Diff run_both_scene(const Scene& scene, int steps) {
   std::printf("  tip over the domain: CPU %.6f m, GPU %.6f m\n", tip_cpu, tip_gpu);
   EXPECT_NEAR(tip_gpu, tip_cpu, scene.run.dp);
   // The volume probe's count (EngineBase::count_fluid): the whole domain holds every fluid
-  // particle still in it on both; the box up to the fluid's mean x (on the CPU) differs only
-  // by particles within 1e-3 dp of its face.
-  double mean_x = 0;
-  std::size_t n_fluid = 0;
+  // particle still in it on both; so does a box that ends in the middle of the widest gap
+  // between the CPU's fluid x values in the fluid's middle half, which lies far from any
+  // particle of either backend (their positions agree to 1e-3 dp).
+  std::vector<double> xs;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (is_fluid(code_t(a.code[i]))) mean_x += a.position[i].x, ++n_fluid;
-  const Vec3d mid{n_fluid ? mean_x / double(n_fluid) : 0.5 * (lo[0] + hi[0]), hi[1], hi[2]};
+    if (is_fluid(code_t(a.code[i]))) xs.push_back(a.position[i].x);
+  std::sort(xs.begin(), xs.end());
+  double split = 0.5 * (lo[0] + hi[0]), gap = -1;
+  for (std::size_t k = xs.size() / 4; k + 1 < 3 * xs.size() / 4; ++k)
+    if (xs[k + 1] - xs[k] > gap) gap = xs[k + 1] - xs[k], split = 0.5 * (xs[k] + xs[k + 1]);
+  const Vec3d mid{split, hi[1], hi[2]};
   const std::int64_t all_cpu = cpu->count_fluid(lo, hi), all_gpu = gpu->count_fluid(lo, hi);
   const std::int64_t half_cpu = cpu->count_fluid(lo, mid), half_gpu = gpu->count_fluid(lo, mid);
-  std::printf("  fluid in the domain: CPU %lld, GPU %lld; up to its mean x: CPU %lld, GPU %lld\n",
-              static_cast<long long>(all_cpu), static_cast<long long>(all_gpu), static_cast<long long>(half_cpu),
+  std::printf("  fluid in the domain: CPU %lld, GPU %lld; below x = %.4f m: CPU %lld, GPU %lld\n",
+              static_cast<long long>(all_cpu), static_cast<long long>(all_gpu), split, static_cast<long long>(half_cpu),
               static_cast<long long>(half_gpu));
   EXPECT_EQ(all_gpu, all_cpu);
-  EXPECT_LE(std::llabs(static_cast<long long>(half_gpu - half_cpu)), 2);
-  EXPECT_LT(half_cpu, all_cpu);  // the box splits the fluid
+  if (gap > 0.01 * scene.run.dp) {  // no particle of either within 0.005 dp of the face
+    EXPECT_EQ(half_gpu, half_cpu);
+  } else {
+    EXPECT_LE(std::llabs(static_cast<long long>(half_gpu - half_cpu)), 2);
+  }
+  if (xs.size() > 4) {
+    EXPECT_LT(half_cpu, all_cpu);  // the box splits the fluid
+  }
   EXPECT_LT(d.pos, 1e-3 * scene.run.dp);
   EXPECT_LT(d.vel, 1e-3 * std::max(d.vmax, 0.1));
   EXPECT_LT(d.rho, 0.05);  // kg/m^3, i.e. 5e-5 relative

@@ -89,6 +89,49 @@ TEST(Probes, TipIsTheFurthestFluidWithNeighbours) {
   EXPECT_NEAR(tip_position(pos, Vec3d{0.9, -0.1, 0.0}, Vec3d{1.1, 0.1, 0.05}, r, 3), 0.9, 1e-6);
 }
 
+// The volume probe's count on the host: fluid positions with lo <= x < hi in each axis (in
+// double), lo and hi the box's smaller and larger corners.
+std::int64_t host_count_fluid(const std::vector<Real4>& pos, const Vec3d& a, const Vec3d& b) {
+  std::int64_t n = 0;
+  for (const Real4& p : pos) {
+    if (!is_fluid(code_of(p))) continue;
+    const double x[3] = {p.x, p.y, p.z};
+    bool in = true;
+    for (int k = 0; k < 3; ++k) in = in && x[k] >= std::min(a[k], b[k]) && x[k] < std::max(a[k], b[k]);
+    n += in ? 1 : 0;
+  }
+  return n;
+}
+
+// Boxes that share a face through a column of the fill's lattice, at the start, when the
+// particles sit on it: the column counts once, in the box above the face, on the backend as on
+// the host; the two boxes hold the whole fill.
+TEST(Probes, VolumeBoxesSharingAFaceCountALatticeColumnOnce) {
+  const Scene scene = read_scene(testing::case_path("gate3d_carbopol_study.toml"),
+                                 {"run.dp=0.02", "output.snapshot_interval=0"});
+  const ParticleSet ps = build_particles(scene);
+  auto engine = make_engine("cpu", make_setup(scene, ps), ps);
+  const HostSnapshot snap = engine->snapshot();
+  double face = 0;  // the lattice x of the fill's 8th column
+  std::vector<double> xs;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (is_fluid(ps.code[i])) xs.push_back(ps.position[i][0]);
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  ASSERT_GE(xs.size(), 10u);
+  face = xs[7];
+  const Vec3d lo = scene.domain.min, hi = scene.domain.max;
+  const Vec3d below{face, hi[1], hi[2]}, above{face, lo[1], lo[2]}, column_end{face + 0.5 * scene.run.dp, hi[1], hi[2]};
+  const std::int64_t n_below = engine->count_fluid(lo, below), n_above = engine->count_fluid(above, hi);
+  const std::int64_t n_column = engine->count_fluid(above, column_end);
+  EXPECT_EQ(n_below, host_count_fluid(snap.position, lo, below));
+  EXPECT_EQ(n_above, host_count_fluid(snap.position, above, hi));
+  EXPECT_EQ(n_column, host_count_fluid(snap.position, above, column_end));
+  EXPECT_EQ(n_below + n_above, static_cast<std::int64_t>(ps.n_fluid));
+  EXPECT_EQ(n_column, static_cast<std::int64_t>(ps.n_fluid) / 15);  // one of the fill's 15 columns in x
+  EXPECT_EQ(n_below, 7 * n_column);
+}
+
 // The study scene at dp = 20 mm, 0.8 s after the gate starts to rise, the gel spreading into
 // the channel: one engine for the tests of the backend's probe passes below.
 class StudySceneAt0p8s : public ::testing::Test {
@@ -137,32 +180,21 @@ TEST_F(StudySceneAt0p8s, EngineTipMatchesTheHostSearch) {
 
 // The volume probe's count (EngineBase::count_fluid, one pass and a reduction) against a count
 // of the snapshot's fluid on the host, for boxes given corner-first and corner-last; and the
-// reservoir's box and the channel's, split under the gate, add up to every fluid
+// reservoir's box and the channel's, sharing a face under the gate, add up to every fluid
 // particle, none of which has left the domain.
 TEST_F(StudySceneAt0p8s, EngineVolumeCountSplitsTheFluidExactly) {
   const Scene& scene = *scene_;
   EngineBase* engine = engine_.get();
   const HostSnapshot snap = engine->snapshot();
-  auto host_count = [&](const Vec3d& a, const Vec3d& b) {
-    std::int64_t n = 0;
-    for (const Real4& p : snap.position) {
-      if (!is_fluid(code_of(p))) continue;
-      const double x[3] = {p.x, p.y, p.z};
-      bool in = true;
-      for (int k = 0; k < 3; ++k) in = in && x[k] >= std::min(a[k], b[k]) && x[k] <= std::max(a[k], b[k]);
-      n += in ? 1 : 0;
-    }
-    return n;
-  };
   const Vec3d lo = scene.domain.min, hi = scene.domain.max;
-  // Split off the gate's mid-plane x = 0.315 m, where the gel squeezed under it sits.
-  const Vec3d up_hi{0.3123, hi[1], hi[2]}, down_lo{0.312301, lo[1], lo[2]};
+  // The reservoir's side and the channel's, sharing the face x = 0.3123 m (under the gate).
+  const Vec3d up_hi{0.3123, hi[1], hi[2]}, down_lo{0.3123, lo[1], lo[2]};
   const std::int64_t up = engine->count_fluid(lo, up_hi), down = engine->count_fluid(hi, down_lo);
-  EXPECT_EQ(up, host_count(lo, up_hi));
-  EXPECT_EQ(down, host_count(down_lo, hi));
+  EXPECT_EQ(up, host_count_fluid(snap.position, lo, up_hi));
+  EXPECT_EQ(down, host_count_fluid(snap.position, down_lo, hi));
   const Vec3d a{0.34, 0.0, 0.0}, b{1.5, 0.3, 0.05};  // the tip probe's box
-  EXPECT_EQ(engine->count_fluid(a, b), host_count(a, b));
-  EXPECT_EQ(engine->count_fluid(b, a), host_count(a, b));
+  EXPECT_EQ(engine->count_fluid(a, b), host_count_fluid(snap.position, a, b));
+  EXPECT_EQ(engine->count_fluid(b, a), host_count_fluid(snap.position, a, b));
   EXPECT_EQ(engine->count_out(), 0);
   EXPECT_EQ(up + down, n_fluid_);
   EXPECT_EQ(engine->count_fluid(lo, hi), n_fluid_);

@@ -12,7 +12,8 @@
 # A sensitivity study of the release, not a calibration: no run here is chosen to fit the data.
 #
 # Usage: bash validation/scripts/ko_release_study.sh [BUILD_DIR] [RUN_DIR] [OUT_DIR]
-#   (defaults build, runs/ko_release, validation/results/cpu-2026-12-21/ko_release);
+#   (defaults build, runs/ko_release, RUN_DIR/report; session 16's report is in
+#   validation/results/cpu-2026-12-21/ko_release, session 34's in cpu-2026-12-25/ko_release_mdbc_gate);
 #   runs that already have a summary.json are kept. FINE=1 adds the instant release (DBC and
 #   mDBC) and the gate at 3 and 6 m/s at dp = 0.01 m (DualSPHysics' own dp; about 5 min each on 2 threads).
 #   INSTANT_MODULES (default "dbc mdbc ghost"), GATE_MODULES (the gate's and the walls' module,
@@ -22,7 +23,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build}
 runs=${2:-runs/ko_release}
-out=${3:-validation/results/cpu-2026-12-21/ko_release}
+out=${3:-$runs/report}
 py=${PYTHON:-python3}
 mkdir -p "$runs"
 run() {  # name scene --set...
