@@ -2,7 +2,7 @@
 # Breach: the gate release study in 2D (cases/gate2d_carbopol_study.toml), on a CPU.
 #   bash paper/gate_release_2d.sh [BUILD_DIR] [RUNS_DIR]
 # Runs the study's best setting behind each module in MODULES (default "dbc mdbc") at each dp
-# in DPS (default "0.006 0.004 0.003" m; about 1, 2 and 5 min per run on 2 CPU cores), into
+# in DPS (default "0.006 0.004 0.003" m; about 0.5, 1.5 and 3 min per run on 2 CPU cores), into
 # RUNS_DIR/dp<mm>mm/best_<module> (runs with a summary.json are kept), then writes each dp's
 # paper/gate_release.py report there and paper/gate_resolution.py's across them into OUT
 # (default paper/results/gate-release-cpu-2d). Environment: BREACH, BACKEND (default cpu),
