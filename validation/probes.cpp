@@ -152,20 +152,11 @@ void ProbeSet::observe(EngineBase& engine) {
     double value = 0;
     if (p.spec.kind == ProbeKind::force) {
       value = engine.body_force()[p.spec.component];
-      last_[k] = value;
-      p.csv->append(engine.time(), value);
-      continue;
-    }
-    if (p.spec.kind == ProbeKind::tip || p.spec.kind == ProbeKind::volume) {
-      value = p.spec.kind == ProbeKind::tip
-                  ? engine.tip(p.spec.start, p.spec.end, p.radius, p.min_neighbours)
-                  : double(engine.count_fluid(p.spec.start, p.spec.end)) * p.volume_per_particle;
-      last_[k] = value;
-      p.csv->append(engine.time(), value);
-      continue;
-    }
-    const auto samples = engine.sample(p.points);
-    if (p.spec.kind == ProbeKind::pressure) {
+    } else if (p.spec.kind == ProbeKind::tip) {
+      value = engine.tip(p.spec.start, p.spec.end, p.radius, p.min_neighbours);
+    } else if (p.spec.kind == ProbeKind::volume) {
+      value = double(engine.count_fluid(p.spec.start, p.spec.end)) * p.volume_per_particle;
+    } else if (const auto samples = engine.sample(p.points); p.spec.kind == ProbeKind::pressure) {
       value = samples[0].kernel_sum >= p.threshold ? samples[0].pressure : 0.0;
     } else {
       std::vector<double> ks(samples.size());
