@@ -80,6 +80,16 @@ def first_time(t, f, level):
     return float(t[k - 1] + (level - f[k - 1]) / (f[k] - f[k - 1]) * (t[k] - t[k - 1]))
 
 
+def run_wall_s(summary):
+    """The run's wall seconds, and whether they are an estimate. A run resumed from a checkpoint
+    reports the resumed part's wall seconds only; its whole cost is estimated as that part's
+    seconds per step times all the run's steps."""
+    w, s0 = summary["wall_seconds"], summary.get("resumed_from_step")
+    if s0 is None:
+        return w, 0
+    return w * summary["steps"] / (summary["steps"] - s0), 1
+
+
 def fmt(v, spec=".3f"):
     return "–" if v != v else format(v, spec)
 
@@ -114,7 +124,8 @@ def main():
     rows = []
     for n, r in runs.items():
         rec = {"run": n, "label": LABEL.get(n, n), "dp_m": r["summary"]["dp_m"], "fill_m3": r["fill"],
-               "wall_s": r["summary"]["wall_seconds"], "steps": r["summary"]["steps"],
+               "wall_s": run_wall_s(r["summary"])[0], "wall_estimated": run_wall_s(r["summary"])[1],
+               "steps": r["summary"]["steps"],
                "device": r["summary"].get("device", "?")}
         for lev in LEVELS:
             rec[f"t_{int(lev * 100)}pct_s"] = first_time(r["t"], np.fmax.accumulate(r["f"]), lev)
@@ -148,7 +159,10 @@ def main():
     for rec in rows:
         md.append(f"| {rec['label']} | " + " | ".join(fmt(rec[f'passed_{t:g}s']) for t in TIMES) + " | " +
                   " | ".join(fmt(rec[f't_{int(lev * 100)}pct_s'], ".2f") for lev in LEVELS) +
-                  f" | {rec['wall_s']:.1f} |")
+                  f" | {rec['wall_s']:.1f}{'†' if rec['wall_estimated'] else ''} |")
+    if any(rec["wall_estimated"] for rec in rows):
+        md += ["", "† resumed from a checkpoint: the resumed part's seconds per step times all the run's steps "
+               "(an estimate of an uninterrupted run's wall time)."]
     md += ["", f"## The tip's lag behind {LABEL.get(a.base, a.base)}, split into the gate's share and the channel's (mm)", "",
            "lag = X_run(t) - X_base(t); release = X_base(t*) - X_base(t) with t* the time the base run had passed "
            "as much gel as the run at t; channel = lag - release, the lag at equal released volume.", "",

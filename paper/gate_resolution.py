@@ -56,13 +56,15 @@ def main():
           "| run | dp (mm) | passed 0.5 s | passed 1 s | tip 1 s (m) | tip 3 s (m) | lag 3 s (mm) | wall s | "
           "device | vs ref (%) | folder |",
           "|---|---|---|---|---|---|---|---|---|---|---|"]
+    # A run resumed from a checkpoint: its wall time is estimated (paper/gate_release.py, run_wall_s).
+    est = lambda r: "†" if r.get("wall_estimated", "0") == "1" else ""  # noqa: E731
     fig, ax = plt.subplots(1, 4, figsize=(18, 4.2))
     for n in runs:
         rs = sorted((r for r in rows if r["run"] == n), key=lambda r: -float(r["dp_m"]))
         for r in rs:
             md.append(f"| {label[n]} | {1000 * float(r['dp_m']):g} | {float(r['passed_0.5s']):.3f} | "
                       f"{float(r['passed_1s']):.3f} | {float(r['tip_1s_m']):.3f} | {float(r['tip_3s_m']):.3f} | "
-                      f"{1000 * float(r['lag_3s_m']):.0f} | {float(r['wall_s']):.1f} | {r['device']} | {err(r):.1f} | {r['dir']} |")
+                      f"{1000 * float(r['lag_3s_m']):.0f} | {float(r['wall_s']):.1f}{est(r)} | {r['device']} | {err(r):.1f} | {r['dir']} |")
         dp = [1000 * float(r["dp_m"]) for r in rs]
         ls = "--" if n.startswith("walls_rest") else "-"
         for k, key in enumerate(("passed_0.5s", "passed_1s", "tip_3s_m")):
@@ -89,6 +91,9 @@ def main():
     fig.suptitle("the gate release study against resolution (finer to the right)")
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "gate_resolution.png"), dpi=120)
+    if any(est(r) for r in rows):
+        md += ["", "† resumed from a checkpoint: the wall time is the resumed part's seconds per step times all "
+               "the run's steps (an estimate of an uninterrupted run's)."]
     md.append("")
     with open(os.path.join(a.out, "gate_resolution.md"), "w") as fh:
         fh.write("\n".join(md))

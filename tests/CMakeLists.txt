@@ -121,7 +121,7 @@ add_test(NAME paper.gate_release_splits_a_delay_and_a_brake
                  G=paper/results/gate-release-gpu-2026-12-25 && \
                  $py paper/gate_release.py --runs $G/dp3mm/runs --out $2/gpu > /dev/null && \
                  diff $2/gpu/gate_release.md $G/dp3mm/gate_release.md && \
-                 $py paper/gate_resolution.py --out $2/res paper/results/gate-release-cpu-dp20mm $G/dp4mm $G/dp3mm $G/dp2p5mm > /dev/null && \
+                 $py paper/gate_resolution.py --out $2/res paper/results/gate-release-cpu-dp20mm $G/dp4mm $G/dp3mm $G/dp2p5mm $G/dp2mm > /dev/null && \
                  diff $2/res/gate_resolution.md $G/gate_resolution.md && \
                  D=paper/results/gate-release-cpu-2d && \
                  $py paper/gate_release.py --runs $D/dp3mm --out $2/d2 > /dev/null && \
