@@ -303,8 +303,13 @@ RunResult run_scene(const Scene& scene, const RunOptions& opt, const ObserverFac
     f << j.dump(2) << "\n";
   }
   if (!opt.quiet) {
-    fmt::print(stderr, "done: {} steps, {:.4g} s simulated in {:.2f} s wall, {:.4g} particle-steps/s, {} particles out\n",
-               res.steps, res.time, res.wall_seconds, res.particle_steps_per_second, res.particles_out);
+    if (opt.resume)  // the wall seconds and the rate are this run's, from its checkpoint
+      fmt::print(stderr, "done: {} steps to {:.4g} s, resumed at {:.4g} s (step {}): this run's {} steps in {:.2f} s "
+                 "wall, {:.4g} particle-steps/s, {} particles out\n", res.steps, res.time, resume_time, steps_start,
+                 res.steps - steps_start, res.wall_seconds, res.particle_steps_per_second, res.particles_out);
+    else
+      fmt::print(stderr, "done: {} steps, {:.4g} s simulated in {:.2f} s wall, {:.4g} particle-steps/s, {} particles out\n",
+                 res.steps, res.time, res.wall_seconds, res.particle_steps_per_second, res.particles_out);
     if (res.particles_out > 0)
       fmt::print(stderr, "warning: {} particles left the domain (counted in summary.json)\n", res.particles_out);
   }
