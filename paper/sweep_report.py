@@ -138,8 +138,17 @@ def main():
         sys.exit("sweep_report: no completed run under " + a.runs)
 
     rows_out = []
+    # The cost panel's wall time of each run: a resumed run's is estimated as its resumed part's
+    # seconds per step times all its steps (None for summaries without steps_this_run).
+    full_wall = {}
     for (r, m), run in runs.items():
         sm = run["summary"]
+        if "resumed_from_time_s" not in sm:
+            full_wall[(r, m)] = (sm.get("wall_seconds"), False)
+        elif sm.get("steps_this_run"):
+            full_wall[(r, m)] = (sm["wall_seconds"] * sm["steps"] / sm["steps_this_run"], True)
+        else:
+            full_wall[(r, m)] = (None, True)
         if "resumed_from_time_s" in sm and "steps_this_run" not in sm:
             sm["particle_steps_per_second"] = None
         best = runs.get(("best", m))
@@ -241,7 +250,7 @@ def main():
     if any(run["s"]["tip"] is not None for run in runs.values()):
         edge_panels("tip", "tip", "leading edge x (m from the back wall)", "sweep_tips.png")
 
-    boundary_figure(a, runs, rows_out, refs)
+    boundary_figure(a, runs, rows_out, refs, full_wall)
     if "sensor1" not in PROBES:
         print(open(os.path.join(a.out, "sweep.md")).read())
         return
@@ -269,7 +278,7 @@ def main():
     print(open(os.path.join(a.out, "sweep.md")).read())
 
 
-def boundary_figure(a, runs, rows_out, refs):
+def boundary_figure(a, runs, rows_out, refs, full_wall):
     """sweep_boundaries.png: the boundary comparison the study asked for. The best setting
     behind each module (and behind DBC with its walls at rest in the viscous terms, as the NN
     fork computes every run): the leading edge, the depths, and each run's difference from
@@ -309,11 +318,16 @@ def boundary_figure(a, runs, rows_out, refs):
     ax.set_xlabel("t (s)")
     ax.set_ylabel("depth (mm)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, ncol=2)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7, ncol=2)
+    else:
+        ax.text(0.5, 0.5, "no depth records in these runs" + (" (--fronts-only)" if a.fronts_only else ""),
+                ha="center", va="center", transform=ax.transAxes)
     ax = axes[0][2]
     measured = any(rec[f"{edge}_vs_measured_pct"] is not None for rec in rows_out)
     for rec in rows_out:
-        if rec["row"] not in ("best", "walls_rest") or rec["wall_s"] is None:
+        wall, estimated = full_wall[(rec["row"], rec["module"])]
+        if rec["row"] not in ("best", "walls_rest") or wall is None:
             continue
         if measured:
             y = rec[f"{edge}_vs_measured_pct"]
@@ -324,12 +338,14 @@ def boundary_figure(a, runs, rows_out, refs):
         if y is None:
             continue
         m = rec["module"]
-        label = LABEL.get(m, m) + (", walls at rest" if rec["row"] == "walls_rest" else "")
-        ax.plot(rec["wall_s"], y, "o" if rec["row"] == "best" else "D", color=colour.get(m), ms=7)
-        ax.annotate(label, (rec["wall_s"], y), textcoords="offset points", xytext=(6, 4), fontsize=8)
+        label = (LABEL.get(m, m) + (", walls at rest" if rec["row"] == "walls_rest" else "")
+                 + (" (resumed: est.)" if estimated else ""))
+        ax.plot(wall, y, "o" if rec["row"] == "best" else "D", color=colour.get(m), ms=7)
+        ax.annotate(label, (wall, y), textcoords="offset points", xytext=(6, 4), fontsize=8)
     ax.set_title("what it costs" + (": error against the measurement" if measured else ": difference from DBC"))
     ax.set_xlabel("wall time of the run (s)")
-    ax.set_xlim(0, 1.25 * max(rec["wall_s"] or 0 for rec in rows_out if rec["row"] in ("best", "walls_rest")))
+    ax.set_xlim(0, 1.25 * max([full_wall[(rec["row"], rec["module"])][0] or 0 for rec in rows_out
+                               if rec["row"] in ("best", "walls_rest")] + [1e-9]))
     ax.set_ylabel(f"{'tip' if edge == 'tip' else 'front'} MRE " + ("vs measured" if measured else "vs DBC's run")
                   + " (%)")
     ax.grid(alpha=0.3)

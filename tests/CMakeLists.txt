@@ -90,45 +90,28 @@ set_tests_properties(fuzz.replay_scene_reader_corpus PROPERTIES LABELS unit)
 add_test(NAME cli.paper_sweep_scenes_check
   COMMAND sh -c "CHECK=1 BREACH=$0 bash $1/paper/sweep.sh" $<TARGET_FILE:breach> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.paper_sweep_scenes_check PROPERTIES LABELS unit)
-# paper/sweep_report.py regenerates the committed tables of the CPU sweep and of session 33's
-# GPU sweep from their committed runs, to the byte (every number in paper/ comes from a command anyone can rerun). Skipped
+# The paper/ scripts' tests: every number in paper/ comes from a command anyone can rerun. Skipped
 # (77) where no Python at hand (CMake's, /usr/bin/python3, python3) has numpy and matplotlib.
 find_package(Python3 COMPONENTS Interpreter QUIET)
 set(BREACH_PYTHON "${Python3_EXECUTABLE}")
 if(NOT BREACH_PYTHON)
   set(BREACH_PYTHON python3)
 endif()
-add_test(NAME paper.sweep_report_regenerates_the_tables
+# paper/figures.sh regenerates every committed report under paper/results (the settings sweeps,
+# the gate release study in 3D and 2D, its resolution tables) from the committed runs: every
+# .md and .csv must come back to the byte, and none may be left out of the script.
+add_test(NAME paper.figures_regenerate
   COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib' 2>/dev/null && py=$c && break; done; \
-                 [ -n \"$py\" ] || exit 77; cd $1 && \
-                 $py paper/sweep_report.py --runs paper/results/sweep-cpu-dp20mm/runs --out $2 > /dev/null && \
-                 diff $2/sweep.md paper/results/sweep-cpu-dp20mm/sweep.md && \
-                 diff $2/sweep.csv paper/results/sweep-cpu-dp20mm/sweep.csv && \
-                 $py paper/sweep_report.py --runs paper/results/sweep-gpu-2026-12-24-s33/runs --out $2/gpu > /dev/null && \
-                 diff $2/gpu/sweep.md paper/results/sweep-gpu-2026-12-24-s33/sweep.md && \
-                 diff $2/gpu/sweep.csv paper/results/sweep-gpu-2026-12-24-s33/sweep.csv"
-          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper_report)
-set_tests_properties(paper.sweep_report_regenerates_the_tables PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+                 [ -n \"$py\" ] || exit 77; cd $1 && PYTHON=$py bash paper/test_figures.sh $2"
+          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper_figures)
+set_tests_properties(paper.figures_regenerate PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # paper/gate_release.py splits a tip's lag into the gate's share and the channel's: on made-up
-# runs, a delayed release goes to the first and a braked tip to the second; and it and
-# paper/gate_resolution.py regenerate the committed tables of session 34's CPU (3D and 2D) and GPU runs to the byte.
+# runs, a delayed release goes to the first and a braked tip to the second, and a resumed run's
+# wall time is estimated for the whole run.
 add_test(NAME paper.gate_release_splits_a_delay_and_a_brake
   COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib' 2>/dev/null && py=$c && break; done; \
-                 [ -n \"$py\" ] || exit 77; cd $1 && $py paper/test_gate_release.py && \
-                 $py paper/gate_release.py --runs paper/results/gate-release-cpu-dp20mm/runs --out $2 > /dev/null && \
-                 diff $2/gate_release.md paper/results/gate-release-cpu-dp20mm/gate_release.md && \
-                 diff $2/gate_release.csv paper/results/gate-release-cpu-dp20mm/gate_release.csv && \
-                 G=paper/results/gate-release-gpu-2026-12-25 && \
-                 $py paper/gate_release.py --runs $G/dp3mm/runs --out $2/gpu > /dev/null && \
-                 diff $2/gpu/gate_release.md $G/dp3mm/gate_release.md && \
-                 $py paper/gate_resolution.py --out $2/res paper/results/gate-release-cpu-dp20mm $G/dp4mm $G/dp3mm $G/dp2p5mm $G/dp2mm > /dev/null && \
-                 diff $2/res/gate_resolution.md $G/gate_resolution.md && \
-                 D=paper/results/gate-release-cpu-2d && \
-                 $py paper/gate_release.py --runs $D/dp3mm --out $2/d2 > /dev/null && \
-                 diff $2/d2/gate_release.md $D/dp3mm/gate_release.md && \
-                 $py paper/gate_resolution.py --out $2/d2res $D/dp6mm $D/dp4mm $D/dp3mm > /dev/null && \
-                 diff $2/d2res/gate_resolution.md $D/gate_resolution.md"
-          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gate_release)
+                 [ -n \"$py\" ] || exit 77; cd $1 && $py paper/test_gate_release.py"
+          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR})
 set_tests_properties(paper.gate_release_splits_a_delay_and_a_brake PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # A one-step smoke run of every scene in cases/ (STYLE.md 15c).
 file(GLOB BREACH_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
