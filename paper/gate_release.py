@@ -87,6 +87,8 @@ def run_wall_s(summary):
     w, s0 = summary["wall_seconds"], summary.get("resumed_from_step")
     if s0 is None:
         return w, 0
+    if summary["steps"] <= s0:  # a finished run resumed: it took no steps of its own
+        return float("nan"), 1
     return w * summary["steps"] / (summary["steps"] - s0), 1
 
 
