@@ -85,9 +85,9 @@ def run_wall_s(summary):
     reports the resumed part's wall seconds only; its whole cost is estimated as that part's
     seconds per step times all the run's steps."""
     w, s0 = summary["wall_seconds"], summary.get("resumed_from_step")
-    if s0 is None:
+    if "resumed_from_time_s" not in summary:
         return w, 0
-    if summary["steps"] <= s0:  # a finished run resumed: it took no steps of its own
+    if s0 is None or summary["steps"] <= s0:  # no step count of the resumed part, or no steps in it
         return float("nan"), 1
     return w * summary["steps"] / (summary["steps"] - s0), 1
 
@@ -161,18 +161,18 @@ def main():
     for rec in rows:
         md.append(f"| {rec['label']} | " + " | ".join(fmt(rec[f'passed_{t:g}s']) for t in TIMES) + " | " +
                   " | ".join(fmt(rec[f't_{int(lev * 100)}pct_s'], ".2f") for lev in LEVELS) +
-                  f" | {rec['wall_s']:.1f}{'†' if rec['wall_estimated'] else ''} |")
+                  f" | {'≈' if rec['wall_estimated'] else ''}{fmt(rec['wall_s'], '.1f')} |")
     if any(rec["wall_estimated"] for rec in rows):
-        md += ["", "† resumed from a checkpoint: the resumed part's seconds per step times all the run's steps "
+        md += ["", "≈ resumed from a checkpoint: the resumed part's seconds per step times all the run's steps "
                "(an estimate of an uninterrupted run's wall time)."]
-    md += ["", f"## The tip's lag behind {LABEL.get(a.base, a.base)}, split into the gate's share and the channel's (mm)", "",
-           "lag = X_run(t) - X_base(t); release = X_base(t*) - X_base(t) with t* the time the base run had passed "
-           "as much gel as the run at t; channel = lag - release, the lag at equal released volume.", "",
-           "| run | " + " | ".join(f"{t:g} s: lag / release / channel" for t in TIMES) + " |",
-           "|---" * (1 + len(TIMES)) + "|"]
-    for rec in rows:
-        if rec["run"] == a.base:
-            continue
+    others = [rec for rec in rows if rec["run"] != a.base]
+    if others:  # nothing to split where the base run is the only one
+        md += ["", f"## The tip's lag behind {LABEL.get(a.base, a.base)}, split into the gate's share and the channel's (mm)", "",
+               "lag = X_run(t) - X_base(t); release = X_base(t*) - X_base(t) with t* the time the base run had passed "
+               "as much gel as the run at t; channel = lag - release, the lag at equal released volume.", "",
+               "| run | " + " | ".join(f"{t:g} s: lag / release / channel" for t in TIMES) + " |",
+               "|---" * (1 + len(TIMES)) + "|"]
+    for rec in others:
         md.append(f"| {rec['label']} | " + " | ".join(
             " / ".join(fmt(1000 * rec[f"{k}_{t:g}s{'_m'}"], ".0f") for k in ("lag", "release", "channel"))
             for t in TIMES) + " |")

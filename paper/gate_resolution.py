@@ -57,14 +57,15 @@ def main():
           "device | vs ref (%) | folder |",
           "|---|---|---|---|---|---|---|---|---|---|---|"]
     # A run resumed from a checkpoint: its wall time is estimated (paper/gate_release.py, run_wall_s).
-    est = lambda r: "†" if r.get("wall_estimated", "0") == "1" else ""  # noqa: E731
+    est = lambda r: "≈" if r.get("wall_estimated", "0") == "1" else ""  # noqa: E731
+    wall = lambda r: "–" if float(r["wall_s"]) != float(r["wall_s"]) else f"{float(r['wall_s']):.1f}"  # noqa: E731
     fig, ax = plt.subplots(1, 4, figsize=(18, 4.2))
     for n in runs:
         rs = sorted((r for r in rows if r["run"] == n), key=lambda r: -float(r["dp_m"]))
         for r in rs:
             md.append(f"| {label[n]} | {1000 * float(r['dp_m']):g} | {float(r['passed_0.5s']):.3f} | "
                       f"{float(r['passed_1s']):.3f} | {float(r['tip_1s_m']):.3f} | {float(r['tip_3s_m']):.3f} | "
-                      f"{1000 * float(r['lag_3s_m']):.0f} | {float(r['wall_s']):.1f}{est(r)} | {r['device']} | {err(r):.1f} | {r['dir']} |")
+                      f"{1000 * float(r['lag_3s_m']):.0f} | {est(r)}{wall(r)} | {r['device']} | {err(r):.1f} | {r['dir']} |")
         dp = [1000 * float(r["dp_m"]) for r in rs]
         ls = "--" if n.startswith("walls_rest") else "-"
         for k, key in enumerate(("passed_0.5s", "passed_1s", "tip_3s_m")):
@@ -92,7 +93,7 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "gate_resolution.png"), dpi=120)
     if any(est(r) for r in rows):
-        md += ["", "† resumed from a checkpoint: the wall time is the resumed part's seconds per step times all "
+        md += ["", "≈ resumed from a checkpoint: the wall time is the resumed part's seconds per step times all "
                "the run's steps (an estimate of an uninterrupted run's)."]
     md.append("")
     with open(os.path.join(a.out, "gate_resolution.md"), "w") as fh:

@@ -3,9 +3,14 @@
 # (each .md and .csv other than README.md and the runs' own probes and summaries) to the byte,
 # and that no committed table is left out of it (ctest paper.figures_regenerate).
 #   bash paper/test_figures.sh SCRATCH_DIR
+# The tables are compared with the working tree's (on CI's fresh clone: the commit's).
 set -uo pipefail
-cd "$(dirname "$0")/.."
 out=${1:?scratch directory}
+case $out in /*) ;; *) out=$PWD/$out ;; esac
+cd "$(dirname "$0")/.."
+case $(realpath -m "$out")/ in
+  "$(realpath paper)"/*) echo "test_figures: $out is inside paper/; give a scratch directory"; exit 2 ;;
+esac
 rm -rf "$out" && mkdir -p "$out"
 bash paper/figures.sh "$out" > "$out.log" 2>&1 || { cat "$out.log"; echo "paper/figures.sh failed"; exit 1; }
 bad=0 n=0
@@ -17,5 +22,6 @@ while IFS= read -r f; do
   fi
 done < <(cd paper/results && find . \( -name '*.md' -o -name '*.csv' \) -not -name README.md \
            -not -path '*/runs/*' -not -path '*/probes/*' | sed 's|^\./||' | sort)
+[ "$n" -gt 0 ] || { echo "test_figures: no committed report table found under paper/results"; bad=1; }
 [ $bad = 0 ] && echo "paper/figures.sh regenerates all $n committed report tables"
 exit $bad

@@ -31,7 +31,7 @@ def write_run(root, name, t, passed_fraction, tip, resumed=None):
     os.makedirs(os.path.join(d, "probes"))
     summary = {"particles": {"fluid": N_FLUID}, "dp_m": DP, "wall_seconds": 1.0, "steps": 10, "device": "synthetic"}
     if resumed:  # (step resumed from, wall seconds of the resumed part)
-        summary.update(resumed_from_step=resumed[0], wall_seconds=resumed[1])
+        summary.update(resumed_from_step=resumed[0], resumed_from_time_s=0.5, wall_seconds=resumed[1])
     json.dump(summary, open(os.path.join(d, "summary.json"), "w"))
     for fname, col, v in (("passed_gate", "volume_m3", passed_fraction * FILL), ("tip", "tip_x_m", tip)):
         with open(os.path.join(d, "probes", fname + ".csv"), "w") as f:
