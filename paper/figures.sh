@@ -45,8 +45,9 @@ q paper/gate_resolution.py --out "$OUT/$G" "$R/$C" "$R/$G/dp4mm" "$R/$G/dp3mm" "
 
 # The same in 2D on the CPU (paper/gate_release_2d.sh keeps its runs beside the reports).
 D=gate-release-cpu-2d
-for d in dp6mm dp4mm dp3mm; do
+for d in dp6mm dp4mm dp3mm dp2mm; do
   q paper/gate_release.py --runs "$R/$D/$d" --out "$OUT/$D/$d" --runs-list best_dbc best_mdbc
 done
-q paper/gate_resolution.py --out "$OUT/$D" "$R/$D/dp6mm" "$R/$D/dp4mm" "$R/$D/dp3mm"
+q paper/gate_release.py --runs "$R/$D/dp1p5mm" --out "$OUT/$D/dp1p5mm" --runs-list best_dbc
+q paper/gate_resolution.py --out "$OUT/$D" "$R/$D/dp6mm" "$R/$D/dp4mm" "$R/$D/dp3mm" "$R/$D/dp2mm" "$R/$D/dp1p5mm"
 echo "paper/figures.sh: the reports of $R regenerated under $OUT"
