@@ -46,6 +46,7 @@ import numpy as np  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "validation", "scripts"))
 from plot_series import read_csv  # noqa: E402
+from gate_release import run_wall_s  # noqa: E402  (paper/, this script's folder)
 
 # The study's rows and its errors against the laboratory (front, sensor 1, sensor 2 MRE, %),
 # as ../shared/PHYSICS.md section 0 quotes them from the paper.
@@ -138,17 +139,11 @@ def main():
         sys.exit("sweep_report: no completed run under " + a.runs)
 
     rows_out = []
-    # The cost panel's wall time of each run: a resumed run's is estimated as its resumed part's
-    # seconds per step times all its steps (None for summaries without steps_this_run).
+    # The cost panel's wall time of each run: a resumed run's is estimated (gate_release.run_wall_s).
     full_wall = {}
     for (r, m), run in runs.items():
         sm = run["summary"]
-        if "resumed_from_time_s" not in sm:
-            full_wall[(r, m)] = (sm.get("wall_seconds"), False)
-        elif sm.get("steps_this_run"):
-            full_wall[(r, m)] = (sm["wall_seconds"] * sm["steps"] / sm["steps_this_run"], True)
-        else:
-            full_wall[(r, m)] = (None, True)
+        full_wall[(r, m)] = run_wall_s(sm)
         if "resumed_from_time_s" in sm and "steps_this_run" not in sm:
             sm["particle_steps_per_second"] = None
         best = runs.get(("best", m))
@@ -327,7 +322,7 @@ def boundary_figure(a, runs, rows_out, refs, full_wall):
     measured = any(rec[f"{edge}_vs_measured_pct"] is not None for rec in rows_out)
     for rec in rows_out:
         wall, estimated = full_wall[(rec["row"], rec["module"])]
-        if rec["row"] not in ("best", "walls_rest") or wall is None:
+        if rec["row"] not in ("best", "walls_rest") or wall != wall:  # nan: no estimate
             continue
         if measured:
             y = rec[f"{edge}_vs_measured_pct"]
@@ -344,8 +339,8 @@ def boundary_figure(a, runs, rows_out, refs, full_wall):
         ax.annotate(label, (wall, y), textcoords="offset points", xytext=(6, 4), fontsize=8)
     ax.set_title("what it costs" + (": error against the measurement" if measured else ": difference from DBC"))
     ax.set_xlabel("wall time of the run (s)")
-    ax.set_xlim(0, 1.25 * max([full_wall[(rec["row"], rec["module"])][0] or 0 for rec in rows_out
-                               if rec["row"] in ("best", "walls_rest")] + [1e-9]))
+    walls = [full_wall[(rec["row"], rec["module"])][0] for rec in rows_out if rec["row"] in ("best", "walls_rest")]
+    ax.set_xlim(0, 1.25 * max([w for w in walls if w == w] + [1e-9]))
     ax.set_ylabel(f"{'tip' if edge == 'tip' else 'front'} MRE " + ("vs measured" if measured else "vs DBC's run")
                   + " (%)")
     ax.grid(alpha=0.3)
