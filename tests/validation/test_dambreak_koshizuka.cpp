@@ -1,6 +1,9 @@
 // 2D dam break of Koshizuka & Oka (1996): the front position against the measured series
-// (mean relative error over the measured times, the paper's metric), read from the CSV.
+// (mean relative error over the measured times, the paper's metric), read from the CSV, and
+// against the paper's own MPS computation of the same front.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "tests/support/run_helpers.h"
 #include "validation/reference_series.h"
@@ -14,7 +17,15 @@ namespace {
 // settings (README.md, "Validation"): the measured front lags every SPH run early on, and
 // neither a gate release nor another wall module closes that in a way that converges with dp
 // (validation/results/cpu-2026-12-21/ko_release.md).
-TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysics) {
+//
+// The same run is also held to the front of Koshizuka & Oka's own MPS computation (an
+// incompressible particle method, digitised by PySPH; validation/data/README.md), a
+// code-to-code check that can fail where the measured series cannot tell: that computation
+// runs 9-18 % ahead of the measured series too (MRE 12 % over its 12 points in the series'
+// range), and Breach's front lies within 1.8 % of it at every point (MRE 1.2 %, session 36,
+// validation/results/cpu-2026-12-25-s36/ko_context.md). A gravity 5 % off moves the front by
+// about 4 % in the fast phase.
+TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysicsAndMatchesTheMPSComputation) {
   const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"),
                                  {"output.snapshot_interval=0"});
   RunOptions opt;
@@ -34,6 +45,21 @@ TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysics) {
   RecordProperty("mean_relative_error", std::to_string(c.mean_relative_error));
   std::printf("Koshizuka-Oka front: mean relative error %.4f, max %.4f over %d points (dp %.3f m)\n",
               c.mean_relative_error, c.max_relative_error, c.n_points, scene.run.dp);
+
+  // The MPS front in T = t sqrt(2 g / L), Z = x / L, with the scene's L = 1 m and g.
+  auto mps = validation::read_series_csv(testing::source_dir() +
+                                         "/validation/data/KoshizukaOka1996_MPS_front_dimensionless_via_PySPH.csv");
+  const double L = 1.0;
+  const double g = std::abs(scene.physics.gravity[2]);
+  ASSERT_GT(g, 9.0);
+  for (double& t : mps.t) t *= std::sqrt(L / (2.0 * g));
+  for (double& z : mps.v) z *= L;
+  const auto m = validation::compare(simulated, mps);
+  EXPECT_EQ(m.n_points, 18);
+  EXPECT_LE(m.mean_relative_error, 0.03) << "max relative error " << m.max_relative_error;
+  RecordProperty("mean_relative_error_vs_mps", std::to_string(m.mean_relative_error));
+  std::printf("Koshizuka-Oka front against their MPS computation: mean relative error %.4f, max %.4f over %d points\n",
+              m.mean_relative_error, m.max_relative_error, m.n_points);
 }
 
 }  // namespace

@@ -238,3 +238,32 @@ TEST(ReferenceSeries, ReadsTheKoshizukaOkaFrontData) {
   EXPECT_EQ(pysph.t.size(), 9u);
   EXPECT_EQ(pysph.provenance.size(), 2u);
 }
+
+// The three series of validation/data/README.md's second table (session 36): Koshizuka & Oka's
+// MPS computation and Martin & Moyce's two measured fronts, all dimensionless, each with its
+// source and its units in two provenance lines.
+TEST(ReferenceSeries, ReadsTheContextSeriesOfTheKoshizukaOkaFront) {
+  const struct {
+    const char* file;
+    size_t points;
+    double t_last, v_last;
+    const char* source;
+  } files[] = {
+      {"KoshizukaOka1996_MPS_front_dimensionless_via_PySPH.csv", 18, 2.943, 3.997, "MPS computation"},
+      {"MartinMoyce1952_front_n2_2_a1p125in_via_PySPH.csv", 10, 5.316, 6.717, "a = 1.125 in"},
+      {"MartinMoyce1952_front_n2_2_a2p25in_via_PySPH.csv", 15, 9.237, 13.970, "a = 2.25 in"},
+  };
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.file);
+    const Series s = read_series_csv(std::string(BREACH_SOURCE_DIR "/validation/data/") + f.file);
+    EXPECT_EQ(s.t_name, "T");
+    EXPECT_EQ(s.v_name, "Z");
+    ASSERT_EQ(s.t.size(), f.points);
+    EXPECT_EQ(s.t.back(), f.t_last);
+    EXPECT_EQ(s.v.back(), f.v_last);
+    ASSERT_EQ(s.provenance.size(), 2u);
+    EXPECT_TRUE(contains(s.provenance[0], f.source)) << s.provenance[0];
+    EXPECT_TRUE(contains(s.provenance[0], "pypr/pysph, commit ")) << s.provenance[0];
+    EXPECT_TRUE(contains(s.provenance[1], "# Units: dimensionless")) << s.provenance[1];
+  }
+}
