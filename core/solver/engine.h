@@ -1119,9 +1119,19 @@ class Engine final : public EngineBase {
                 if (rho > s_.rho0)
                   return "strong compression against a wall or a gap in the boundary (particles squeezed "
                          "through DBC layers); try a smaller CFL or more wall layers";
-                return "fluid stretched in tension (a splash or jet pulled apart, or fluid pulled off a wall: "
-                       "weakly compressible SPH's tensile instability); Verlet is the more fragile "
-                       "integrator here, try symplectic, density diffusion or a smaller CFL";
+                const std::string what =
+                    "fluid stretched in tension (a splash or jet pulled apart, or fluid pulled off a wall: "
+                    "weakly compressible SPH's tensile instability); ";
+                // The hint names what held such a run: the Koshizuka & Oka scene at dp = L/800 behind
+                // DBC walls stopped here with plain Verlet and completed with the filter or with
+                // Symplectic (validation/results/gpu-2026-12-25-s36/).
+                if (s_.integrator == IntegratorKind::symplectic)
+                  return what + "try density diffusion or a smaller CFL";
+                if (s_.verlet_filter == 0)
+                  return what + "plain Verlet is the more fragile integrator here: try physics.verlet_filter = 0.1 "
+                                "(a Robert-Asselin filter), symplectic, density diffusion or a smaller CFL";
+                return what + "Verlet is the more fragile integrator here, try symplectic, density diffusion or a "
+                              "smaller CFL";
               });
     }
     const double amax = std::sqrt(std::max(a2, 1e-30));

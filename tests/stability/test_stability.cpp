@@ -162,6 +162,8 @@ TEST(VerletFilter, HoldsTheGateInContactWithMdbcWalls) {
   const RunResult without = run_with("0");
   EXPECT_FALSE(without.completed) << "DualSPHysics' Verlet held this case: is the filter still needed?";
   EXPECT_NE(without.error.find("tension"), std::string::npos) << without.error;
+  // and its diagnostic names the filter as the first thing to try
+  EXPECT_NE(without.error.find("try physics.verlet_filter = 0.1"), std::string::npos) << without.error;
   const RunResult with = run_with(nullptr);
   EXPECT_TRUE(with.completed) << with.error;
 }
