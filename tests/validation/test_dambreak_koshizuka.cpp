@@ -21,10 +21,11 @@ namespace {
 // The same run is also held to the front of Koshizuka & Oka's own MPS computation (an
 // incompressible particle method, digitised by PySPH; validation/data/README.md), a
 // code-to-code check that can fail where the measured series cannot tell: that computation
-// runs 9-18 % ahead of the measured series too (MRE 12 % over its 12 points in the series'
-// range), and Breach's front lies within 1.8 % of it at every point (MRE 1.2 %, session 36,
-// validation/results/cpu-2026-12-25-s36/ko_context.md). A gravity 5 % off moves the front by
-// about 4 % in the fast phase.
+// runs 9-18 % ahead of the measured series after its first point (MRE 12 % over its 12 points
+// in the series' range), and Breach's front lies within 1.8 % of it at every point (MRE 1.24 %,
+// session 36, validation/results/cpu-2026-12-25-s36/ko_context.md). The bound is 2 %: the same
+// run with a gravity 5 % too weak (9.32 m/s^2, compared on the 9.81 clock) gives 2.90 % (max
+// 4.24 %), and mDBC walls at this dp 2.4 %.
 TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysicsAndMatchesTheMPSComputation) {
   const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"),
                                  {"output.snapshot_interval=0"});
@@ -56,7 +57,7 @@ TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysicsAndMatchesTheMPSComputati
   for (double& z : mps.v) z *= L;
   const auto m = validation::compare(simulated, mps);
   EXPECT_EQ(m.n_points, 18);
-  EXPECT_LE(m.mean_relative_error, 0.03) << "max relative error " << m.max_relative_error;
+  EXPECT_LE(m.mean_relative_error, 0.02) << "max relative error " << m.max_relative_error;
   RecordProperty("mean_relative_error_vs_mps", std::to_string(m.mean_relative_error));
   std::printf("Koshizuka-Oka front against their MPS computation: mean relative error %.4f, max %.4f over %d points\n",
               m.mean_relative_error, m.max_relative_error, m.n_points);
