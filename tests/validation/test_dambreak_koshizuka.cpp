@@ -22,10 +22,11 @@ namespace {
 // incompressible particle method, digitised by PySPH; validation/data/README.md), a
 // code-to-code check that can fail where the measured series cannot tell: that computation
 // runs 9-18 % ahead of the measured series after its first point (MRE 12 % over its 12 points
-// in the series' range), and Breach's front lies within 1.8 % of it at every point (MRE 1.24 %,
-// session 36, validation/results/cpu-2026-12-25-s36/ko_context.md). The bound is 2 %: the same
-// run with a gravity 5 % too weak (9.32 m/s^2, compared on the 9.81 clock) gives 2.90 % (max
-// 4.24 %), and mDBC walls at this dp 2.4 %.
+// in the series' range), and Breach's front lies within 1.8 % of it at every point (MRE 1.3 %,
+// session 36, validation/results/cpu-2026-12-25-s36/ko_context.md, over its 17 points after the
+// column at rest). The bound is 2 %: the same run with a gravity 5 % too weak (9.32 m/s^2,
+// compared on the 9.81 clock; L1_dbc_g95 in that report) gives 3.1 % (max 4.2 %), and mDBC
+// walls at this dp 2.4 %.
 TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysicsAndMatchesTheMPSComputation) {
   const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"),
                                  {"output.snapshot_interval=0"});
@@ -47,16 +48,21 @@ TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysicsAndMatchesTheMPSComputati
   std::printf("Koshizuka-Oka front: mean relative error %.4f, max %.4f over %d points (dp %.3f m)\n",
               c.mean_relative_error, c.max_relative_error, c.n_points, scene.run.dp);
 
-  // The MPS front in T = t sqrt(2 g / L), Z = x / L, with the scene's L = 1 m and g.
+  // The MPS front in T = t sqrt(2 g / L), Z = x / L, on the laboratory's clock (g = 9.81 m/s^2,
+  // which the scene must have) with the scene's L = 1 m column.
   auto mps = validation::read_series_csv(testing::source_dir() +
                                          "/validation/data/KoshizukaOka1996_MPS_front_dimensionless_via_PySPH.csv");
   const double L = 1.0;
-  const double g = std::abs(scene.physics.gravity[2]);
-  ASSERT_GT(g, 9.0);
+  const double g = 9.81;
+  ASSERT_EQ(scene.physics.gravity[2], -g);
+  ASSERT_EQ(scene.fluids.at(0).shape.max[0] - scene.fluids.at(0).shape.min[0], L);
   for (double& t : mps.t) t *= std::sqrt(L / (2.0 * g));
   for (double& z : mps.v) z *= L;
+  ASSERT_EQ(mps.t.front(), 0.0);  // the column at rest, as the report leaves it out
+  mps.t.erase(mps.t.begin());
+  mps.v.erase(mps.v.begin());
   const auto m = validation::compare(simulated, mps);
-  EXPECT_EQ(m.n_points, 18);
+  EXPECT_EQ(m.n_points, 17);
   EXPECT_LE(m.mean_relative_error, 0.02) << "max relative error " << m.max_relative_error;
   RecordProperty("mean_relative_error_vs_mps", std::to_string(m.mean_relative_error));
   std::printf("Koshizuka-Oka front against their MPS computation: mean relative error %.4f, max %.4f over %d points\n",

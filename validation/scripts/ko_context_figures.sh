@@ -26,4 +26,4 @@ done
   $C/lab146_lam_mdbc $C/lab146_lam_mdbc_dp100 $G/lab146_lam_mdbc_dp200 $G/lab146_lam_mdbc_dp400 $G/lab146_lam_mdbc_dp800 \
   $C/lab146_sps_mdbc $G/lab146_sps_mdbc_dp400 \
   $C/mm57_lam_mdbc $C/mm57_lam_mdbc_dp100 $G/mm57_lam_mdbc_dp400 $G/mm57_lam_mdbc_dp800 \
-  $C/mm57_sps_mdbc $G/mm57_sps_mdbc_dp400 > /dev/null
+  $C/mm57_sps_mdbc $G/mm57_sps_mdbc_dp400 $C/L1_dbc_g95 > /dev/null

@@ -18,7 +18,10 @@ validation/scripts/ko_context_study.sh does), the mean and largest relative erro
 (probes/front.csv, the test's line probe; and probes/tip.csv when there) at each series' times
 within the run's range; points of a series beyond the tank's end wall (Z > 4) are left out, except
 for the issue's series, whose metric keeps all 15 (its last point, Z = 4.132, lies beyond the wall).
-Each run's L, dp, viscous term, wall module and g come from its DIR/scene.toml.
+Each run's L, dp, viscous term, wall module and g come from its DIR/scene.toml, its time
+stepping from its summary.json. The clock is T = t sqrt(2 G / L) with G = 9.81 m/s^2 for every
+run, so that a run with another gravity (L1_dbc_g95, 5 % too weak) shows what a gravity error
+inside the solver would do to the comparison.
 
 Writes DIR/ko_context.md, DIR/ko_context.csv and DIR/ko_context_front.png. Needs numpy,
 matplotlib and Python >= 3.11 (tomllib).
@@ -84,10 +87,6 @@ def run_info(path):
     visc = ph.get("viscosity", "artificial")
     info = {"L": L, "g": g, "dp": float(sc["run"]["dp"]), "viscosity": visc,
             "boundary": ph.get("boundary", "dbc"), "alpha": float(ph.get("artificial_alpha", 0.01))}
-    # time stepping: the integrator, and the Verlet filter where one is set
-    info["stepping"] = ph.get("integrator", "verlet")
-    if info["stepping"] == "verlet" and float(ph.get("verlet_filter", 0)) > 0:
-        info["stepping"] += f", filter {float(ph['verlet_filter']):g}"
     # Re of the column, sqrt(g L) L / nu, only where the laminar viscosity is the viscous term.
     info["Re"] = np.sqrt(g * L) * L / (mu / rho) if visc.startswith("laminar") else float("nan")
     with open(os.path.join(path, "summary.json")) as f:
@@ -96,6 +95,12 @@ def run_info(path):
     info["device"] = sm.get("device", "?") if sm.get("backend") == "cuda" else "CPU"
     info["fluid"] = int(sm.get("particles", {}).get("fluid", 0))
     info["stopped"] = "" if sm.get("completed", True) else sm.get("error", "stopped")
+    # time stepping as the run reports it (its active effects hold the defaults the scene left
+    # out: the integrator, and the Verlet filter that mDBC walls switch on)
+    eff = dict(e.split(":", 1) for e in sm.get("active_effects", []) if ":" in e)
+    info["stepping"] = eff.get("integrator", "?")
+    if "verlet_filter" in eff:
+        info["stepping"] += f", filter {float(eff['verlet_filter']):g}"
     return info
 
 
@@ -105,7 +110,7 @@ def probe_TZ(path, probe, info):
         return None
     _, _, t, v, _ = read_csv(p)
     t, v = np.asarray(t, float), np.asarray(v, float)
-    return t * np.sqrt(2 * info["g"] / info["L"]), v / info["L"]
+    return t * np.sqrt(2 * G / info["L"]), v / info["L"]
 
 
 def fmt(x, d=1):
@@ -149,9 +154,12 @@ def main():
     for key, (T, Z) in S.items():
         ax.plot(T, Z, marks[key], mfc="none", ms=6, label=SERIES[key][1])
     counts, stopped, conv = {}, [], {}
+    counts_done = False  # the points used are counted on the first complete run
     for i, path in enumerate(a.runs):
         name = os.path.basename(path.rstrip("/"))
         info = run_info(path)
+        if abs(info["g"] - G) > 1e-9:
+            name += f" (g = {info['g']:g} m/s²)"
         visc = info["viscosity"] + (f" α {info['alpha']:g}" if info["viscosity"] == "artificial" else "")
         for probe in ("front", "tip"):
             tz = probe_TZ(path, probe, info)
@@ -171,7 +179,7 @@ def main():
                     continue
                 mre, mx = (100 * abs(e).mean(), 100 * abs(e).max()) if len(e) else (float("nan"),) * 2
                 cells.append(f"{fmt(mre)} ({fmt(mx)})")
-                if i == 0:
+                if not counts_done:
                     counts[key] = int(m.sum())
                 vals += [mre, mx]
             re = "–" if info["Re"] != info["Re"] else f"{info['Re']:.2g}"
@@ -179,18 +187,19 @@ def main():
                       f"{re} | {probe} | " + " | ".join(cells) + f" | {fmt(info['wall_s'], 0)} {info['device']} |")
             if probe == "front":
                 if info["stopped"]:
-                    stopped.append(f"- {name} stopped at T = {T[-1]:.2f} (t = {T[-1] / np.sqrt(2 * info['g'] / info['L']):.3f} s): "
+                    stopped.append(f"- {name} stopped at T = {T[-1]:.2f} (t = {T[-1] / np.sqrt(2 * G / info['L']):.3f} s): "
                                    f"{info['stopped'].split(';')[0]}; its errors are the mean over the points before that.")
-                else:
+                elif abs(info["g"] - G) <= 1e-9:  # the resolution table: the nominal gravity only
                     conv.setdefault((info["L"], visc, info["stepping"], info["boundary"]), []).append((info["dp"] / info["L"], vals[0]))
             rows.append(["run", name, probe, info["L"], info["dp"]] + vals + [info["wall_s"]])
+            counts_done = counts_done or bool(counts)
             if probe == "front":  # the first run (the CI test's) stands out; the rest in one legend entry
                 ax.plot(T, Z, color="C3" if i == 0 else "C0", lw=1.6 if i == 0 else 0.7, alpha=1 if i == 0 else 0.5,
                         zorder=3 if i == 0 else 2,
                         label=f"Breach {name} (line probe)" if i == 0 else
                         (f"Breach, the other {len(a.runs) - 1} runs" if i == 1 else None))
     if counts:
-        md += ["", "Points used per series (the first run; every complete run here covers the same T range): "
+        md += ["", "Points used per series (the first complete run; every complete run here covers the same T range): "
                + ", ".join(f"{SERIES[k][1]} {n}" for k, n in counts.items()) + "."]
     md += [""] + stopped + ["", "Wall seconds: CPU = this project's 2-core CPU machine (2 OpenMP threads); "
                                "a GPU's name where the run was on the CUDA backend.", ""]

@@ -49,8 +49,13 @@ for kv in (f"run.dp={round(s / n, 12)!r}", f"run.t_end={round(0.8 * s ** 0.5, 12
     print("--set"); print(kv)
 PY
 )
+  # A run the watchdog stops exits 1 with its summary.json written (completed: false): the report
+  # gives its errors over the points before the stop, and the other runs go on.
+  local rc=0
   "$build/breach" run cases/dambreak2d_koshizuka.toml --backend "${BACKEND:-cpu}" --out "$runs/$name" \
-    --set output.snapshot_interval=0 "${scale[@]}" "$@" > "$runs/$name.log" 2>&1
+    --set output.snapshot_interval=0 "${scale[@]}" "$@" > "$runs/$name.log" 2>&1 || rc=$?
+  [ $rc = 0 ] || [ $rc = 1 -a -f "$runs/$name/summary.json" ] || { tail -n 5 "$runs/$name.log" >&2; exit $rc; }
+  [ $rc = 0 ] || echo "$name: stopped by the watchdog (rc 1), kept"
   tail -n 1 "$runs/$name.log"
 }
 # The variants: viscous term and wall module.
@@ -63,9 +68,13 @@ declare -A variant=(
   # (session 36: at dp = L/800 the plain Verlet run behind DBC walls stopped in tension at 0.43 s)
   [art_dbc_filter]="--set physics.verlet_filter=0.1"
   [art_dbc_symplectic]="--set physics.integrator=symplectic"
+  # the issue's scene with gravity 5 % too weak: what the CI test's check against the MPS front
+  # would see of a gravity error inside the solver (the report's clock keeps g = 9.81)
+  [art_dbc_g95]="--set physics.gravity=[0,0,-9.3195]"
 )
 default="L1_dbc:1:50:art_dbc L1_mdbc:1:50:art_mdbc lab146_lam_mdbc:0.146:50:lam_mdbc
   lab146_sps_mdbc:0.146:50:sps_mdbc mm57_lam_mdbc:0.05715:50:lam_mdbc mm57_sps_mdbc:0.05715:50:sps_mdbc"
+default+=" L1_dbc_g95:1:50:art_dbc_g95"
 [ "${FINE:-0}" = 1 ] && default+=" L1_dbc_dp100:1:100:art_dbc lab146_lam_mdbc_dp100:0.146:100:lam_mdbc
   mm57_lam_mdbc_dp100:0.05715:100:lam_mdbc"
 # RUNS="NAME:L:N:VARIANT ..." replaces the list (the device call of session 36 runs finer dp).
