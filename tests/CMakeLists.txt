@@ -114,6 +114,15 @@ add_test(NAME validation.ko_context_report_regenerates
                  for f in ko_context.md ko_context.csv; do cmp validation/results/cpu-2026-12-25-s36/$f $2/$f || exit 1; done"
           ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ko_context_report)
 set_tests_properties(validation.ko_context_report_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+# validation/scripts/ko_front_figures.sh remakes session 37's measured-series table of the boundary
+# comparison (the Koshizuka & Oka front behind each module, 31 runs on the CPU and an H200) from its
+# committed runs: the .md and .csv must come back to the byte.
+add_test(NAME validation.ko_front_report_regenerates
+  COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib, tomllib' 2>/dev/null && py=$c && break; done; \
+                 [ -n \"$py\" ] || exit 77; cd $1 && rm -rf $2 && PYTHON=$py bash validation/scripts/ko_front_figures.sh $2 && \
+                 for f in ko_front.md ko_front.csv; do cmp validation/results/boundaries/$f $2/$f || exit 1; done"
+          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ko_front_report)
+set_tests_properties(validation.ko_front_report_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # paper/gate_release.py splits a tip's lag into the gate's share and the channel's: on made-up
 # runs, a delayed release goes to the first and a braked tip to the second, and a resumed run's
 # wall time is estimated for the whole run.

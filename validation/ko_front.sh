@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Breach: the measured series of the boundary comparison. The Koshizuka & Oka (1996) 2D dam
+# break (cases/dambreak2d_koshizuka.toml, issue 2's scene and metric) behind each boundary
+# module, at several resolutions, against the measured fronts in validation/data/, with what
+# each run cost:
+#   bash validation/ko_front.sh [BUILD_DIR] [RUNS_DIR]
+# Writes validation/results/boundaries/ko_front.md, .csv and .png (OUT= for another folder),
+# which validation/boundaries.sh includes. Runs already complete in RUNS_DIR (default
+# runs/ko_front) are kept; a run the watchdog stops (exit 1, summary.json written) is kept and
+# reported over the times before its stop. Environment:
+#   KO_RUNS  "module:N ..." with dp = 1 m / N (default: the six modules of
+#            validation/module_sets.sh at N = 50, the CI test's dp = 0.02 m, and 100,
+#            DualSPHysics' own 0.01 m)
+#   BACKEND  cpu (default) or cuda; the runs go one at a time, so that their wall times compare
+#   OMP_NUM_THREADS  the CPU's threads (the report names them)
+#   REPORT   0: the runs only (a device machine without numpy)
+# On this project's 2-core CPU machine the default set takes about 25 minutes (N = 50: about
+# 30 s a run, N = 100: about 3.5 min a run, 2 threads).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+B=${1:-build}/breach
+R=${2:-runs/ko_front}
+BACKEND=${BACKEND:-cpu}
+OUT=${OUT:-validation/results/boundaries}
+PY=${PYTHON:-python3}
+DEFAULT_RUNS=""
+for n in 50 100; do for m in dbc mdbc mdbc_ns mdbc_nsv ghost ghost_fs; do DEFAULT_RUNS+="$m:$n "; done; done
+KO_RUNS=${KO_RUNS:-$DEFAULT_RUNS}
+mkdir -p "$R" "$OUT"
+source validation/module_sets.sh
+args=()
+for spec in $KO_RUNS; do
+  m=${spec%%:*} n=${spec##*:} name="$R/${spec%%:*}_dp${spec##*:}"
+  args+=("$m:$n=$name")
+  [ -f "$name/summary.json" ] && { echo "== $m dp 1/$n: done already"; continue; }
+  module_sets "$m"
+  echo "== $m dp 1/$n"
+  rm -rf "$name"
+  rc=0
+  "$B" run cases/dambreak2d_koshizuka.toml --backend "$BACKEND" --out "$name" \
+    --set run.dp="$($PY -c "print(repr(1 / $n))")" --set output.snapshot_interval=0 \
+    --set 'probe.2={kind="tip", name="tip", start=[0.0,0.0,0.0], end=[4.0,0.0,0.1]}' \
+    "${MODULE_SETS[@]}" > "$name.log" 2>&1 || rc=$?
+  # the watchdog's stop (rc 1 with summary.json) is a result; anything else is a failure
+  [ $rc = 0 ] || [ $rc = 1 ] && [ -f "$name/summary.json" ] || { tail -n 5 "$name.log" >&2; exit 1; }
+  [ $rc = 0 ] || echo "   stopped by the watchdog (rc 1), kept: $name.log"
+  tail -n 1 "$name.log"
+done
+[ "${REPORT:-1}" = 1 ] && $PY validation/scripts/ko_front_report.py --out "$OUT" "${args[@]}"
+true
