@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "tests/support/run_helpers.h"
 #include "validation/reference_series.h"
@@ -27,26 +29,33 @@ namespace {
 // column at rest). The bound is 2 %: the same run with a gravity 5 % too weak (9.32 m/s^2,
 // compared on the 9.81 clock; L1_dbc_g95 in that report) gives 3.1 % (max 4.2 %), and mDBC
 // walls at this dp 2.4 %.
-TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysicsAndMatchesTheMPSComputation) {
-  const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"),
-                                 {"output.snapshot_interval=0"});
+// One run of the scene (with the given --set overrides) and its front against the measured
+// series and against the MPS computation.
+struct KoFront {
+  validation::Comparison measured;
+  validation::Comparison mps;
+};
+
+KoFront run_and_compare(const std::vector<std::string>& sets) {
+  std::vector<std::string> all{"output.snapshot_interval=0"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  const Scene scene = read_scene(testing::case_path("dambreak2d_koshizuka.toml"), all);
   RunOptions opt;
   opt.out_dir = testing::temp_dir("run");
   opt.backend = "cpu";
   opt.quiet = true;
   const RunResult r = run_scene(scene, opt, validation::scene_probes());
-  ASSERT_TRUE(r.completed) << r.error;
+  EXPECT_TRUE(r.completed) << r.error;
   EXPECT_EQ(r.particles_out, 0);
 
+  KoFront out;
   const auto measured = validation::read_series_csv(testing::source_dir() +
                                                     "/validation/data/KoshizukaOka1996_front_L1m_via_DualSPHysics.csv");
   const auto simulated = validation::read_series_csv(opt.out_dir + "/probes/front.csv");
-  const auto c = validation::compare(simulated, measured);
-  EXPECT_EQ(c.n_points, 15);
-  EXPECT_LE(c.mean_relative_error, 0.102) << "max relative error " << c.max_relative_error;
-  RecordProperty("mean_relative_error", std::to_string(c.mean_relative_error));
-  std::printf("Koshizuka-Oka front: mean relative error %.4f, max %.4f over %d points (dp %.3f m)\n",
-              c.mean_relative_error, c.max_relative_error, c.n_points, scene.run.dp);
+  out.measured = validation::compare(simulated, measured);
+  std::printf("Koshizuka-Oka front (%s): mean relative error %.4f, max %.4f over %d points (dp %.3f m)\n",
+              scene.physics.boundary.c_str(), out.measured.mean_relative_error,
+              out.measured.max_relative_error, out.measured.n_points, scene.run.dp);
 
   // The MPS front in T = t sqrt(2 g / L), Z = x / L, on the laboratory's clock (g = 9.81 m/s^2,
   // which the scene must have) with the scene's L = 1 m column.
@@ -54,19 +63,54 @@ TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysicsAndMatchesTheMPSComputati
                                          "/validation/data/KoshizukaOka1996_MPS_front_dimensionless_via_PySPH.csv");
   const double L = 1.0;
   const double g = 9.81;
-  ASSERT_EQ(scene.physics.gravity[2], -g);
-  ASSERT_EQ(scene.fluids.at(0).shape.max[0] - scene.fluids.at(0).shape.min[0], L);
+  EXPECT_EQ(scene.physics.gravity[2], -g);
+  EXPECT_EQ(scene.fluids.at(0).shape.max[0] - scene.fluids.at(0).shape.min[0], L);
   for (double& t : mps.t) t *= std::sqrt(L / (2.0 * g));
   for (double& z : mps.v) z *= L;
-  ASSERT_EQ(mps.t.front(), 0.0);  // the column at rest, as the report leaves it out
+  EXPECT_EQ(mps.t.front(), 0.0);  // the column at rest, as the report leaves it out
   mps.t.erase(mps.t.begin());
   mps.v.erase(mps.v.begin());
-  const auto m = validation::compare(simulated, mps);
-  EXPECT_EQ(m.n_points, 17);
-  EXPECT_LE(m.mean_relative_error, 0.02) << "max relative error " << m.max_relative_error;
-  RecordProperty("mean_relative_error_vs_mps", std::to_string(m.mean_relative_error));
-  std::printf("Koshizuka-Oka front against their MPS computation: mean relative error %.4f, max %.4f over %d points\n",
-              m.mean_relative_error, m.max_relative_error, m.n_points);
+  out.mps = validation::compare(simulated, mps);
+  std::printf("Koshizuka-Oka front (%s) against their MPS computation: mean relative error %.4f, max %.4f over %d points\n",
+              scene.physics.boundary.c_str(), out.mps.mean_relative_error, out.mps.max_relative_error,
+              out.mps.n_points);
+  return out;
+}
+
+TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysicsAndMatchesTheMPSComputation) {
+  const KoFront f = run_and_compare({});
+  EXPECT_EQ(f.measured.n_points, 15);
+  EXPECT_LE(f.measured.mean_relative_error, 0.102) << "max relative error " << f.measured.max_relative_error;
+  RecordProperty("mean_relative_error", std::to_string(f.measured.mean_relative_error));
+  EXPECT_EQ(f.mps.n_points, 17);
+  EXPECT_LE(f.mps.mean_relative_error, 0.02) << "max relative error " << f.mps.max_relative_error;
+  RecordProperty("mean_relative_error_vs_mps", std::to_string(f.mps.mean_relative_error));
+}
+
+// The measured series of the boundary comparison (validation/boundaries.md, "The measured
+// series"; validation/results/boundaries/ko_front.md) behind the other two modules, each with
+// its defaults (the Verlet filter 0.1 among them), at the CI's dp: mDBC and ghost walls gave
+// 7.91 % and 7.92 % (max 14.9 / 15.0 %) against the measured series, and 2.43 / 2.40 % (max 3.4 /
+// 3.7 %) against the MPS front, which they trail: their walls' own velocity in the inviscid
+// terms adds a friction at the bed that fades with dp (8.9-9.1 % and 1.5-1.7 % at L/400-L/800).
+// The bounds: no worse than DualSPHysics' own case, and 3 % from the MPS computation. The second
+// catches what the first rewards: mDBC with a gravity 5 % too weak (--set
+// 'physics.gravity=[0,0,-9.3195]', compared on the 9.81 clock) gives 4.1 % (max 6.0 %) from the
+// MPS front, and 5.9 % against the measured series (session 37, this project's CPU machine).
+TEST(DamBreakKoshizukaOka, MdbcWallsNoWorseThanDualSPHysicsAndNearTheMPSComputation) {
+  const KoFront f = run_and_compare({"physics.boundary=mdbc"});
+  EXPECT_EQ(f.measured.n_points, 15);
+  EXPECT_LE(f.measured.mean_relative_error, 0.102) << "max relative error " << f.measured.max_relative_error;
+  EXPECT_EQ(f.mps.n_points, 17);
+  EXPECT_LE(f.mps.mean_relative_error, 0.03) << "max relative error " << f.mps.max_relative_error;
+}
+
+TEST(DamBreakKoshizukaOka, GhostWallsNoWorseThanDualSPHysicsAndNearTheMPSComputation) {
+  const KoFront f = run_and_compare({"physics.boundary=ghost"});
+  EXPECT_EQ(f.measured.n_points, 15);
+  EXPECT_LE(f.measured.mean_relative_error, 0.102) << "max relative error " << f.measured.max_relative_error;
+  EXPECT_EQ(f.mps.n_points, 17);
+  EXPECT_LE(f.mps.mean_relative_error, 0.03) << "max relative error " << f.mps.max_relative_error;
 }
 
 }  // namespace
