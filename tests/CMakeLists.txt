@@ -116,11 +116,11 @@ add_test(NAME validation.ko_context_report_regenerates
 set_tests_properties(validation.ko_context_report_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # validation/scripts/ko_front_figures.sh remakes session 37's measured-series table of the boundary
 # comparison (the Koshizuka & Oka front behind each module, 31 runs on the CPU and an H200) from its
-# committed runs: the .md and .csv must come back to the byte.
+# committed runs: the .md and .csv must come back to the byte, and validation/boundaries.md must
+# hold the table as it is (validation/scripts/test_ko_front.sh).
 add_test(NAME validation.ko_front_report_regenerates
   COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib, tomllib' 2>/dev/null && py=$c && break; done; \
-                 [ -n \"$py\" ] || exit 77; cd $1 && rm -rf $2 && PYTHON=$py bash validation/scripts/ko_front_figures.sh $2 && \
-                 for f in ko_front.md ko_front.csv; do cmp validation/results/boundaries/$f $2/$f || exit 1; done"
+                 [ -n \"$py\" ] || exit 77; cd $1 && PYTHON=$py bash validation/scripts/test_ko_front.sh $2"
           ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ko_front_report)
 set_tests_properties(validation.ko_front_report_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # paper/gate_release.py splits a tip's lag into the gate's share and the channel's: on made-up

@@ -8,9 +8,13 @@
 # which validation/boundaries.sh includes. Runs already complete in RUNS_DIR (default
 # runs/ko_front) are kept; a run the watchdog stops (exit 1, summary.json written) is kept and
 # reported over the times before its stop. Environment:
-#   KO_RUNS  "module:N ..." with dp = 1 m / N (default: the six modules of
+#   KO_RUNS  "module:N[:variant] ..." with dp = 1 m / N (default: the six modules of
 #            validation/module_sets.sh at N = 50, the CI test's dp = 0.02 m, and 100,
-#            DualSPHysics' own 0.01 m)
+#            DualSPHysics' own 0.01 m). A variant changes one more setting from the scene's:
+#            symplectic (physics.integrator), laminar (the laminar viscosity of water in place
+#            of the artificial one), alpha0.01 (artificial_alpha 0.01 in place of 0.02)
+#   RERUN_STOPPED  1: run again the runs the watchdog stopped (after a solver change); by
+#            default a stopped run is a result and is kept
 #   BACKEND  cpu (default) or cuda; the runs go one at a time, so that their wall times compare
 #   OMP_NUM_THREADS  the CPU's threads (the report names them)
 #   REPORT   0: the runs only (a device machine without numpy)
@@ -28,22 +32,41 @@ for n in 50 100; do for m in dbc mdbc mdbc_ns mdbc_nsv ghost ghost_fs; do DEFAUL
 KO_RUNS=${KO_RUNS:-$DEFAULT_RUNS}
 mkdir -p "$R" "$OUT"
 source validation/module_sets.sh
+variant_sets() {  # the --set arguments of a variant, in VARIANT_SETS
+  case $1 in
+    "") VARIANT_SETS=() ;;
+    symplectic) VARIANT_SETS=(--set physics.integrator=symplectic) ;;
+    laminar) VARIANT_SETS=(--set physics.viscosity=laminar) ;;
+    alpha0.01) VARIANT_SETS=(--set physics.artificial_alpha=0.01) ;;
+    *) echo "ko_front.sh: unknown variant '$1' (symplectic, laminar, alpha0.01)" >&2; exit 2 ;;
+  esac
+}
 args=()
 for spec in $KO_RUNS; do
-  m=${spec%%:*} n=${spec##*:} name="$R/${spec%%:*}_dp${spec##*:}"
-  args+=("$m:$n=$name")
-  [ -f "$name/summary.json" ] && { echo "== $m dp 1/$n: done already"; continue; }
+  IFS=: read -r m n v <<< "$spec"
+  variant_sets "$v"
+  name="$R/${m}${v:+_$v}_dp$n"
+  args+=("$m:$n${v:+:$v}=$name")
+  if [ -f "$name/summary.json" ]; then
+    completed=$($PY -c "import json; print(json.load(open('$name/summary.json'))['completed'])")
+    if [ "$completed" = True ] || [ "${RERUN_STOPPED:-0}" != 1 ]; then
+      echo "== $spec: done already (completed: $completed)"; continue
+    fi
+  fi
   module_sets "$m"
-  echo "== $m dp 1/$n"
+  echo "== $spec"
   rm -rf "$name"
   rc=0
   "$B" run cases/dambreak2d_koshizuka.toml --backend "$BACKEND" --out "$name" \
     --set run.dp="$($PY -c "print(repr(1 / $n))")" --set output.snapshot_interval=0 \
     --set 'probe.2={kind="tip", name="tip", start=[0.0,0.0,0.0], end=[4.0,0.0,0.1]}' \
-    "${MODULE_SETS[@]}" > "$name.log" 2>&1 || rc=$?
-  # the watchdog's stop (rc 1 with summary.json) is a result; anything else is a failure
-  [ $rc = 0 ] || [ $rc = 1 ] && [ -f "$name/summary.json" ] || { tail -n 5 "$name.log" >&2; exit 1; }
-  [ $rc = 0 ] || echo "   stopped by the watchdog (rc 1), kept: $name.log"
+    "${MODULE_SETS[@]}" "${VARIANT_SETS[@]}" > "$name.log" 2>&1 || rc=$?
+  # The watchdog's stop (exit 1, with summary.json written) is a result; anything else fails.
+  if [ $rc = 1 ] && [ -f "$name/summary.json" ]; then
+    echo "   stopped by the watchdog (rc 1), kept: $name.log"
+  elif [ $rc != 0 ]; then
+    tail -n 5 "$name.log" >&2; exit 1
+  fi
   tail -n 1 "$name.log"
 done
 [ "${REPORT:-1}" = 1 ] && $PY validation/scripts/ko_front_report.py --out "$OUT" "${args[@]}"

@@ -91,26 +91,27 @@ TEST(DamBreakKoshizukaOka, FrontNoWorseThanDualSPHysicsAndMatchesTheMPSComputati
 // series"; validation/results/boundaries/ko_front.md) behind the other two modules, each with
 // its defaults (the Verlet filter 0.1 among them), at the CI's dp: mDBC and ghost walls gave
 // 7.91 % and 7.92 % (max 14.9 / 15.0 %) against the measured series, and 2.43 / 2.40 % (max 3.4 /
-// 3.7 %) against the MPS front, which they trail: their walls' own velocity in the inviscid
-// terms adds a friction at the bed that fades with dp (8.9-9.1 % and 1.5-1.7 % at L/400-L/800).
+// 3.7 %) against the MPS front, which they trail: the artificial viscosity against the wall's own
+// velocity slows them at this dp (without it, 10.4 % and 0.7 / 0.6 %), and less at finer dp
+// (8.9-9.1 % and 1.5-1.7 % at L/400-L/800).
 // The bounds: no worse than DualSPHysics' own case, and 3 % from the MPS computation. The second
 // catches what the first rewards: mDBC with a gravity 5 % too weak (--set
 // 'physics.gravity=[0,0,-9.3195]', compared on the 9.81 clock) gives 4.1 % (max 6.0 %) from the
 // MPS front, and 5.9 % against the measured series (session 37, this project's CPU machine).
-TEST(DamBreakKoshizukaOka, MdbcWallsNoWorseThanDualSPHysicsAndNearTheMPSComputation) {
-  const KoFront f = run_and_compare({"physics.boundary=mdbc"});
+void expect_module_no_worse_and_near_the_mps(const std::string& boundary) {
+  const KoFront f = run_and_compare({"physics.boundary=" + boundary});
   EXPECT_EQ(f.measured.n_points, 15);
   EXPECT_LE(f.measured.mean_relative_error, 0.102) << "max relative error " << f.measured.max_relative_error;
   EXPECT_EQ(f.mps.n_points, 17);
   EXPECT_LE(f.mps.mean_relative_error, 0.03) << "max relative error " << f.mps.max_relative_error;
 }
 
+TEST(DamBreakKoshizukaOka, MdbcWallsNoWorseThanDualSPHysicsAndNearTheMPSComputation) {
+  expect_module_no_worse_and_near_the_mps("mdbc");
+}
+
 TEST(DamBreakKoshizukaOka, GhostWallsNoWorseThanDualSPHysicsAndNearTheMPSComputation) {
-  const KoFront f = run_and_compare({"physics.boundary=ghost"});
-  EXPECT_EQ(f.measured.n_points, 15);
-  EXPECT_LE(f.measured.mean_relative_error, 0.102) << "max relative error " << f.measured.max_relative_error;
-  EXPECT_EQ(f.mps.n_points, 17);
-  EXPECT_LE(f.mps.mean_relative_error, 0.03) << "max relative error " << f.mps.max_relative_error;
+  expect_module_no_worse_and_near_the_mps("ghost");
 }
 
 }  // namespace

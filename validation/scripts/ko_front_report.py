@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """The measured series of the boundary comparison: the Koshizuka & Oka front per module, with its cost.
 
-    python3 ko_front_report.py --out DIR MODULE:N=RUN_DIR ...
+    python3 ko_front_report.py --out DIR MODULE:N[:VARIANT]=RUN_DIR ...
 
 Each RUN_DIR is a `breach run` of cases/dambreak2d_koshizuka.toml (L = 1 m) at dp = 1/N m behind
-the wall module MODULE (validation/module_sets.sh), as validation/ko_front.sh makes them, with
+the wall module MODULE (validation/module_sets.sh), with one more setting changed where VARIANT
+is given (validation/ko_front.sh, which makes them, names the variants), with
 the scene's front probe (probes/front.csv: the kernel-sum threshold on a line 3 cm above the bed,
 the CI test's) and a tip probe (probes/tip.csv). For each run, the mean and largest relative error
 of the front against
@@ -24,6 +25,7 @@ import argparse
 import csv
 import json
 import os
+import re
 import sys
 
 import matplotlib
@@ -56,20 +58,20 @@ def device_of(sm):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", required=True)
-    ap.add_argument("runs", nargs="+", help="MODULE:N=RUN_DIR")
+    ap.add_argument("runs", nargs="+", help="MODULE:N[:VARIANT]=RUN_DIR")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     S = kc.load_series()
     runs = []
     for item in a.runs:
         key, path = item.split("=", 1)
-        mod, n = key.split(":")
+        mod, n, *variant = key.split(":")
         if not os.path.exists(os.path.join(path, "summary.json")):
             sys.exit(f"ko_front_report.py: {path}: no summary.json (did the run fail?)")
         info = kc.run_info(path)
         with open(os.path.join(path, "summary.json")) as f:
             sm = json.load(f)
-        r = {"module": mod, "N": int(n), "path": path, "info": info, "particles": sm["particles"]["total"],
+        r = {"module": mod + "".join(f", {v}" for v in variant), "base": mod, "variant": ":".join(variant), "N": int(n), "path": path, "info": info, "particles": sm["particles"]["total"],
              "steps": int(sm["steps"]), "pss": float(sm["particle_steps_per_second"]), "device": device_of(sm),
              "wall_s": float(sm["wall_seconds"]), "t_end": float(sm["simulated_time_s"])}
         for probe in ("front", "tip"):
@@ -85,8 +87,14 @@ def main():
     # one device's runs together (CPU first), then by dp, then the modules in their usual order
     devices = sorted({r["device"] for r in runs}, key=lambda d: (not d.startswith("CPU"), d))
     runs.sort(key=lambda r: (devices.index(r["device"]), r["N"], ORDER.index(r["module"]) if r["module"] in ORDER else 99))
-    # a DBC run the watchdog stopped is no reference (its wall time is of part of the run)
-    dbc_wall = {(r["device"], r["N"]): r["wall_s"] for r in runs if r["module"] == "dbc" and not r["info"]["stopped"]}
+    # DBC's run with the scene's settings is the reference; one the watchdog stopped is none (its
+    # wall time is of part of the run)
+    dbc_wall = {}
+    for r in runs:
+        if r["module"] == "dbc" and not r["info"]["stopped"]:
+            if (r["device"], r["N"]) in dbc_wall:
+                sys.exit(f"ko_front_report.py: two DBC runs at dp 1/{r['N']} on {r['device']}: which is the reference?")
+            dbc_wall[(r["device"], r["N"])] = r["wall_s"]
 
     def cell(e, stopped):
         mean, mx, k = e
@@ -109,9 +117,9 @@ def main():
                   + f" | {r['steps']:,} | {r['wall_s']:.1f} | {'–' if ratio != ratio else f'{ratio:.2f}'} | "
                   f"{r['pss']:.3g} | {r['device']} |")
         if st:
+            why = re.sub(r"(\d+\.\d+)", lambda x: f"{float(x.group(1)):g}", info["stopped"].split(";")[0])
             notes.append(f"- {r['module']} at dp {info['dp']:.5g} m stopped at t = {r['t_end']:.3f} s "
-                         f"({info['stopped'].split(';')[0]}); its errors are over the points before the stop, "
-                         f"its wall time is not compared.")
+                         f"({why}); its errors are over the points before the stop, its wall time is not compared.")
         rows.append([r["module"], r["N"], info["dp"], r["particles"], r["steps"], info["stepping"]]
                     + [v for k in ("dsph", "ko", "mm1", "mm2", "mps") for v in r["err"][k][:2]]
                     + list(r["tip_err"][:2]) + [r["wall_s"], ratio, r["pss"], r["device"], r["t_end"] if st else ""])
@@ -120,8 +128,28 @@ def main():
            "reached). The issue's series at all 15 measured times (issue 2 asks <= 5 %; the CI test's bound is 10.2 %, "
            "DualSPHysics' own case); the other series at their times with Z <= 4. K&O's MPS is a computation of the "
            "same instant release, not a measurement: it says how far a run is from another solver of the same "
-           "idealised problem. Wall time / DBC's: at the same dp on the same device, the runs made one at a time; "
-           "'–' where either run was stopped.", ""]
+           "idealised problem. Wall time / DBC's: over the wall time of DBC's run with the scene's settings at the same "
+           "dp on the same device, the runs made one at a time; '–' where either run was stopped or DBC's was not "
+           "made. Series: the issue's is Koshizuka & Oka's (1996) measured front as DualSPHysics ships it; "
+           "M&M: Martin & Moyce (1952), column width a (validation/data/README.md). Front: the scene's line probe "
+           "3 cm above the bed (the CI test's); tip: the furthest fluid particle with at least 3 fluid neighbours "
+           "within 2 dp, in the lowest 0.1 m.", ""]
+    # the table's ranges, per module over its complete runs, for a reader's first look
+    summary = ["Over the complete runs of each module with the scene's settings (no variant; wall times against DBC's on the same device):", ""]
+    for m in ORDER:
+        done = [r for r in runs if r["module"] == m and not r["info"]["stopped"]]
+        if not done:
+            continue
+        e = [r["err"]["dsph"][0] for r in done]
+        p = [r["err"]["mps"][0] for r in done]
+        px = [r["err"]["mps"][1] for r in done]
+        w = [r["wall_s"] / dbc_wall[(r["device"], r["N"])] for r in done if (r["device"], r["N"]) in dbc_wall]
+        stops = [f"1/{r['N']} ({r['t_end']:.2f} s)" for r in runs if r["module"] == m and r["info"]["stopped"]]
+        summary.append(f"- {m}: {min(e):.1f}-{max(e):.1f} % against the issue's series at dp 1/{min(r['N'] for r in done)}"
+                       f"-1/{max(r['N'] for r in done)} m; mean {min(p):.1f}-{max(p):.1f} % (largest point {max(px):.1f} %) "
+                       f"from the MPS front" + (f"; wall time {min(w):.2f}-{max(w):.2f}x DBC's" if w and m != "dbc" else "")
+                       + (f"; stopped by the watchdog at dp {', '.join(stops)}" if stops else "") + ".")
+    md = summary + [""] + md
 
     fig, axes = plt.subplots(1, len(devices) + 1, figsize=(5.2 * (len(devices) + 1), 4.6))
     colours = {m: f"C{i}" for i, m in enumerate(ORDER)}
@@ -140,7 +168,7 @@ def main():
         ax.set_ylim(0, 12)
         ax.set_xlabel("wall seconds of the run")
         ax.set_ylabel("front vs the issue's series, MRE (%)")
-        ax.set_title(f"accuracy and its cost: {dev}", fontsize=9)
+        ax.set_title(f"accuracy and its cost: {dev} (complete runs, scene's settings)", fontsize=9)
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
     ax = axes[-1]
