@@ -51,10 +51,6 @@ def mre(S, key, T, Z):
     return 100 * abs(e).mean(), 100 * abs(e).max(), int(m.sum())
 
 
-def device_of(sm):
-    return sm.get("device", "?")
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", required=True)
@@ -71,8 +67,9 @@ def main():
         info = kc.run_info(path)
         with open(os.path.join(path, "summary.json")) as f:
             sm = json.load(f)
-        r = {"module": mod + "".join(f", {v}" for v in variant), "base": mod, "variant": ":".join(variant), "N": int(n), "path": path, "info": info, "particles": sm["particles"]["total"],
-             "steps": int(sm["steps"]), "pss": float(sm["particle_steps_per_second"]), "device": device_of(sm),
+        r = {"module": mod + "".join(f", {v}" for v in variant), "N": int(n), "path": path, "info": info,
+             "particles": sm["particles"]["total"], "steps": int(sm["steps"]),
+             "pss": float(sm["particle_steps_per_second"]), "device": sm.get("device", "?"),
              "wall_s": float(sm["wall_seconds"]), "t_end": float(sm["simulated_time_s"])}
         for probe in ("front", "tip"):
             r[probe] = kc.probe_TZ(path, probe, info)
