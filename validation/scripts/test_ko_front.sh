@@ -7,7 +7,7 @@
 set -uo pipefail
 out=${1:?scratch directory}
 case $out in /*) ;; *) out=$PWD/$out ;; esac
-cd "$(dirname "$0")/../.."
+cd "$(dirname "$0")/../.." || exit 2
 rm -rf "$out"
 bash validation/scripts/ko_front_figures.sh "$out" || { echo "ko_front_figures.sh failed"; exit 1; }
 bad=0
