@@ -115,7 +115,7 @@ add_test(NAME validation.ko_context_report_regenerates
           ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ko_context_report)
 set_tests_properties(validation.ko_context_report_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # validation/scripts/ko_front_figures.sh remakes session 37's measured-series table of the boundary
-# comparison (the Koshizuka & Oka front behind each module, 31 runs on the CPU and an H200) from its
+# comparison (the Koshizuka & Oka front behind each module, 43 runs on the CPU and an H200) from its
 # committed runs: the .md and .csv must come back to the byte, and validation/boundaries.md must
 # hold the table as it is (validation/scripts/test_ko_front.sh).
 add_test(NAME validation.ko_front_report_regenerates
