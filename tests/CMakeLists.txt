@@ -123,6 +123,15 @@ add_test(NAME validation.ko_front_report_regenerates
                  [ -n \"$py\" ] || exit 77; cd $1 && PYTHON=$py bash validation/scripts/test_ko_front.sh $2"
           ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ko_front_report)
 set_tests_properties(validation.ko_front_report_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+# validation/scripts/swe_bed_friction.py, session 37's shallow-water estimate of a smooth bed's
+# friction on the dam-break front (validation/results/cpu-2026-12-25-s37/swe_bed_friction.md), must
+# come back to the byte (about 25 s).
+add_test(NAME validation.swe_bed_friction_regenerates
+  COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib, tomllib' 2>/dev/null && py=$c && break; done; \
+                 [ -n \"$py\" ] || exit 77; cd $1 && $py validation/scripts/swe_bed_friction.py --out $2 > /dev/null && \
+                 cmp validation/results/cpu-2026-12-25-s37/swe_bed_friction.md $2"
+          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/swe_bed_friction.md)
+set_tests_properties(validation.swe_bed_friction_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # paper/gate_release.py splits a tip's lag into the gate's share and the channel's: on made-up
 # runs, a delayed release goes to the first and a braked tip to the second, and a resumed run's
 # wall time is estimated for the whole run.
