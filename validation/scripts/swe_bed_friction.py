@@ -4,7 +4,7 @@
     python3 swe_bed_friction.py [--out FILE.md]
 
 Issue 2's measured Koshizuka & Oka front lags every inviscid computation of the same dam break
-(K&O's own MPS, Breach's SPH) by 9-18 %. An SPH run does not resolve a turbulent bed boundary
+(K&O's own MPS, Breach's SPH) by 9-18 % after its first point (at the first, T = 0.41, it is ahead). An SPH run does not resolve a turbulent bed boundary
 layer, so one question is whether the laboratory bed's friction could make that lag. This script
 answers it in the simplest model that has both: the 1D shallow-water equations (dry bed, a wall
 at x = 0, the column 2L high and L wide), HLL fluxes on a uniform grid, with and without a bed
@@ -13,11 +13,15 @@ shear stress tau_b = rho (f / 8) u |u|, where f is the Darcy factor of a smooth 
 / nu, water's nu = 1e-6 m^2/s. No parameter is fitted. The friction is applied implicitly.
 
 It prints, for each column width L and front threshold (the depth that counts as the front, a
-fraction of L), the friction's relative change of the front Z = x/L at T = t sqrt(2g/L), beside
-the lag of the measured series behind K&O's MPS computation at the same T (both from
-validation/data/). Caveats: shallow water is hydrostatic and runs ahead of the real collapse early
-on (its front reaches the end wall, Z = 4, by T ~ 1.8, the MPS by T ~ 3); a steady-flow friction
-factor is applied to an unsteady, thinning tip; only the relative change is meant.
+fraction of L), the friction's change of the front Z = x/L at T = t sqrt(2g/L), relative and
+absolute, beside the lag of the two measured digitisations behind K&O's MPS computation at the
+same T (all from validation/data/). The channel is 6 L long with an open end, so that no front
+reaches it (Ritter's tip is at Z = 1 + 2 T). Caveats: shallow water is hydrostatic and its front
+runs far ahead of the real collapse (Z = 3.9 at T = 1.43 against the MPS front's 2.0), so the
+relative and the absolute change give different shares of the lag; a steady-flow friction factor
+is applied to an unsteady, thinning tip, whose Re is near the laminar-Blasius crossing (Re ~ 2000);
+the time step keeps |u| + c below 0.4 dx/dt, so the dry front's u + 2c is at most 0.8; and the
+first-order scheme has not converged in the grid (the second table).
 """
 import argparse
 import os
@@ -31,9 +35,10 @@ import ko_context_report as kc  # noqa: E402
 G = 9.81
 
 
-def front(L, nu, friction, thr, nx=4000, T_end=1.7, T_out=None):
-    """The front Z(T) of the shallow-water dam break at the times T_out."""
-    dx = 4.0 * L / nx
+def front(L, nu, friction, thr, per_L=1000, T_end=1.7, T_out=None):
+    """The front Z(T) of the shallow-water dam break at the times T_out, per_L cells per L."""
+    nx = 6 * per_L
+    dx = 6.0 * L / nx
     x = (np.arange(nx) + 0.5) * dx
     h = np.where(x < L, 2.0 * L, 0.0)
     hu = np.zeros(nx)
@@ -82,31 +87,37 @@ def main():
     S = kc.load_series()
     Td, Zd = S["dsph"]
     Tm, Zm = S["mps"]
-    T = Td[(Td >= 0.3) & (Td <= 1.7)]  # the measured times before the shallow-water front nears the end wall
-    lag = 100 * (np.interp(T, Td, Zd) / np.interp(T, Tm, Zm) - 1)
+    Tk, Zk = S["ko"]
+    T = Td[(Td >= 0.3) & (Td <= 1.7)]  # the issue's measured times up to T = 1.7
+    zm = np.interp(T, Tm, Zm)
+    lags = [("the issue's series (K&O via DualSPHysics) vs MPS", np.interp(T, Td, Zd)),
+            ("K&O measured via PySPH vs MPS", np.interp(T, Tk, Zk))]
     md = ["# A turbulent bed friction on the dam-break front: a shallow-water estimate", "",
           "Written by `python3 validation/scripts/swe_bed_friction.py` (its docstring has the model and its caveats).",
-          "Relative change of the front Z = x/L that a smooth bed's friction (laminar 96/Re, Blasius 0.316 Re^-1/4, "
-          "water) makes in the 1D shallow-water dam break, at the issue's measured times T = t sqrt(2g/L); last row: "
-          "the measured series (the issue's) against K&O's MPS computation at the same T.", "",
+          "The change of the front Z = x/L that a smooth bed's friction (laminar 96/Re, Blasius 0.316 Re^-1/4, "
+          "water) makes in the 1D shallow-water dam break, relative (%) and absolute (ΔZ, in brackets), at the issue's "
+          "measured times T = t sqrt(2g/L); last rows: the two digitisations of the measured front against K&O's MPS "
+          "computation at the same T, the same way.", "",
           "| L (m) | front threshold (depth / L) | " + " | ".join(f"T {v:.2f}" for v in T) + " |",
           "|---|---|" + "---|" * len(T)]
     for L in (1.0, 0.146, 0.05715, 0.02858):
         for thr in (1e-3, 1e-2):
             z0 = front(L, 1e-6, False, thr, T_out=T)
             z1 = front(L, 1e-6, True, thr, T_out=T)
-            md.append(f"| {L:g} | {thr:g} | " + " | ".join(f"{100 * (b / a_ - 1):+.1f} %" for a_, b in zip(z0, z1)) + " |")
-    md.append("| measured vs MPS | | " + " | ".join(f"{v:+.1f} %" for v in lag) + " |")
+            md.append(f"| {L:g} | {thr:g} | " + " | ".join(f"{100 * (b / a_ - 1):+.1f} % ({b - a_:+.2f})"
+                                                          for a_, b in zip(z0, z1)) + " |")
+    for name, z in lags:
+        md.append(f"| {name} | | " + " | ".join(f"{100 * (v / m - 1):+.1f} % ({v - m:+.2f})" for v, m in zip(z, zm)) + " |")
     md += ["", "L = 0.146 m is the column width usually given for Koshizuka & Oka's experiment, 0.05715 and 0.02858 m "
-           "Martin & Moyce's a = 2.25 and 1.125 in; L = 1 m is the issue's scene. Grid: 4000 cells over 4 L.", "",
+           "Martin & Moyce's a = 2.25 and 1.125 in; L = 1 m is the issue's scene. Grid: 1000 cells per L.", "",
            "The grid (L = 0.146 m, threshold 0.001 L): the friction's change, and the frictionless front against "
            "Ritter's exact solution at the same depth (Z = 1 + T (2 - 3 sqrt(threshold / 2))), at the same T.", "",
-           "| cells | friction's change | frictionless front vs Ritter |", "|---|---|---|"]
-    for nx in (1000, 2000, 4000):
-        z0 = front(0.146, 1e-6, False, 1e-3, nx=nx, T_out=T)
-        z1 = front(0.146, 1e-6, True, 1e-3, nx=nx, T_out=T)
+           "| cells per L | friction's change | frictionless front vs Ritter |", "|---|---|---|"]
+    for n in (250, 500, 1000):
+        z0 = front(0.146, 1e-6, False, 1e-3, per_L=n, T_out=T)
+        z1 = front(0.146, 1e-6, True, 1e-3, per_L=n, T_out=T)
         ritter = 1 + T * (2 - 3 * np.sqrt(1e-3 / 2))
-        md.append(f"| {nx} | " + " ".join(f"{v:+.1f}" for v in 100 * (z1 / z0 - 1)) + " % | "
+        md.append(f"| {n} | " + " ".join(f"{v:+.1f}" for v in 100 * (z1 / z0 - 1)) + " % | "
                   + " ".join(f"{v:+.1f}" for v in 100 * (z0 / ritter - 1)) + " % |")
     md += ["", "The scheme is first order: the frictionless front approaches Ritter's slowly, and the friction's "
            "change still grows with the grid, so the table's values are not converged (the model's own limit is "
