@@ -125,7 +125,7 @@ add_test(NAME validation.ko_front_report_regenerates
 set_tests_properties(validation.ko_front_report_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # validation/scripts/swe_bed_friction.py, session 37's shallow-water estimate of a smooth bed's
 # friction on the dam-break front (validation/results/cpu-2026-12-25-s37/swe_bed_friction.md), must
-# come back to the byte (about 25 s).
+# come back to the byte (about 40 s).
 add_test(NAME validation.swe_bed_friction_regenerates
   COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib, tomllib' 2>/dev/null && py=$c && break; done; \
                  [ -n \"$py\" ] || exit 77; cd $1 && $py validation/scripts/swe_bed_friction.py --out $2 > /dev/null && \
