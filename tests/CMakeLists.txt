@@ -92,6 +92,8 @@ add_test(NAME cli.paper_sweep_scenes_check
 set_tests_properties(cli.paper_sweep_scenes_check PROPERTIES LABELS unit)
 # The paper/ scripts' tests: every number in paper/ comes from a command anyone can rerun. Skipped
 # (77) where no Python at hand (CMake's, /usr/bin/python3, python3) has numpy and matplotlib.
+# The Python-backed tests run through tests/with_python.sh: the first interpreter with the
+# modules they import, or ctest's "skipped" (77) when none has them.
 find_package(Python3 COMPONENTS Interpreter QUIET)
 set(BREACH_PYTHON "${Python3_EXECUTABLE}")
 if(NOT BREACH_PYTHON)
@@ -101,44 +103,41 @@ endif()
 # the gate release study in 3D and 2D, its resolution tables) from the committed runs: every
 # .md and .csv must come back to the byte, and none may be left out of the script.
 add_test(NAME paper.figures_regenerate
-  COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib' 2>/dev/null && py=$c && break; done; \
-                 [ -n \"$py\" ] || exit 77; cd $1 && PYTHON=$py bash paper/test_figures.sh $2"
-          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper_figures)
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/with_python.sh ${BREACH_PYTHON} "numpy, matplotlib" ${PROJECT_SOURCE_DIR}
+          bash paper/test_figures.sh ${CMAKE_CURRENT_BINARY_DIR}/paper_figures)
 set_tests_properties(paper.figures_regenerate PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # validation/scripts/ko_context_figures.sh remakes session 36's Koshizuka & Oka report (the front
 # against five reference series, 24 runs on the CPU, an H200 and an H100) from its committed runs: the .md
 # and .csv must come back to the byte.
 add_test(NAME validation.ko_context_report_regenerates
-  COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib, tomllib' 2>/dev/null && py=$c && break; done; \
-                 [ -n \"$py\" ] || exit 77; cd $1 && rm -rf $2 && PYTHON=$py bash validation/scripts/ko_context_figures.sh $2 && \
-                 for f in ko_context.md ko_context.csv; do cmp validation/results/cpu-2026-12-25-s36/$f $2/$f || exit 1; done"
-          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ko_context_report)
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/with_python.sh ${BREACH_PYTHON} "numpy, matplotlib, tomllib" ${PROJECT_SOURCE_DIR}
+          sh -c "rm -rf $1 && bash validation/scripts/ko_context_figures.sh $1 && \
+                 for f in ko_context.md ko_context.csv; do cmp validation/results/cpu-2026-12-25-s36/$f $1/$f || exit 1; done"
+          _ ${CMAKE_CURRENT_BINARY_DIR}/ko_context_report)
 set_tests_properties(validation.ko_context_report_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # validation/scripts/ko_front_figures.sh remakes session 37's measured-series table of the boundary
 # comparison (the Koshizuka & Oka front behind each module, 43 runs on the CPU and an H200) from its
 # committed runs: the .md and .csv must come back to the byte, and validation/boundaries.md must
 # hold the table as it is (validation/scripts/test_ko_front.sh).
 add_test(NAME validation.ko_front_report_regenerates
-  COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib, tomllib' 2>/dev/null && py=$c && break; done; \
-                 [ -n \"$py\" ] || exit 77; cd $1 && PYTHON=$py bash validation/scripts/test_ko_front.sh $2"
-          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ko_front_report)
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/with_python.sh ${BREACH_PYTHON} "numpy, matplotlib, tomllib" ${PROJECT_SOURCE_DIR}
+          bash validation/scripts/test_ko_front.sh ${CMAKE_CURRENT_BINARY_DIR}/ko_front_report)
 set_tests_properties(validation.ko_front_report_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # validation/scripts/swe_bed_friction.py, session 37's shallow-water estimate of a smooth bed's
 # friction on the dam-break front (validation/results/cpu-2026-12-25-s37/swe_bed_friction.md), must
 # come back to the byte (about 40 s).
 add_test(NAME validation.swe_bed_friction_regenerates
-  COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib, tomllib' 2>/dev/null && py=$c && break; done; \
-                 [ -n \"$py\" ] || exit 77; cd $1 && $py validation/scripts/swe_bed_friction.py --out $2 > /dev/null && \
-                 cmp validation/results/cpu-2026-12-25-s37/swe_bed_friction.md $2"
-          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/swe_bed_friction.md)
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/with_python.sh ${BREACH_PYTHON} "numpy, matplotlib, tomllib" ${PROJECT_SOURCE_DIR}
+          sh -c "\"$PYTHON\" validation/scripts/swe_bed_friction.py --out $1 > /dev/null && \
+                 cmp validation/results/cpu-2026-12-25-s37/swe_bed_friction.md $1"
+          _ ${CMAKE_CURRENT_BINARY_DIR}/swe_bed_friction.md)
 set_tests_properties(validation.swe_bed_friction_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # paper/gate_release.py splits a tip's lag into the gate's share and the channel's: on made-up
 # runs, a delayed release goes to the first and a braked tip to the second, and a resumed run's
 # wall time is estimated for the whole run.
 add_test(NAME paper.gate_release_splits_a_delay_and_a_brake
-  COMMAND sh -c "py=; for c in $0 /usr/bin/python3 python3; do $c -c 'import numpy, matplotlib' 2>/dev/null && py=$c && break; done; \
-                 [ -n \"$py\" ] || exit 77; cd $1 && $py paper/test_gate_release.py"
-          ${BREACH_PYTHON} ${PROJECT_SOURCE_DIR})
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/with_python.sh ${BREACH_PYTHON} "numpy, matplotlib" ${PROJECT_SOURCE_DIR}
+          sh -c "\"$PYTHON\" paper/test_gate_release.py")
 set_tests_properties(paper.gate_release_splits_a_delay_and_a_brake PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # A one-step smoke run of every scene in cases/ (STYLE.md 15c).
 file(GLOB BREACH_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
