@@ -12,7 +12,12 @@
 #            validation/module_sets.sh at N = 50, the CI test's dp = 0.02 m, and 100,
 #            DualSPHysics' own 0.01 m). A variant changes one more setting from the scene's:
 #            symplectic (physics.integrator), laminar (the laminar viscosity of water in place
-#            of the artificial one), alpha0.01 (artificial_alpha 0.01 in place of 0.02)
+#            of the artificial one), alpha0.01 (artificial_alpha 0.01 in place of 0.02),
+#            bf0 (the artificial viscosity's wall pairs removed: viscosity_bound_factor 0);
+#            with the wall-shear model (physics.wall_shear = "log-law", boundaries/wall_shear):
+#            loglaw (at water's nu), loglaw_lab (at the laboratory's Reynolds number: water's nu
+#            at L = 0.146 m, Koshizuka & Oka's column, scaled to L = 1 m), loglaw_symplectic
+#            (with the Symplectic step), loglaw_bf0 (without the artificial viscosity's wall pairs)
 #   RERUN_STOPPED  1: run again the runs the watchdog stopped (after a solver change); by
 #            default a stopped run is a result and is kept
 #   BACKEND  cpu (default) or cuda; the runs go one at a time, so that their wall times compare
@@ -38,7 +43,14 @@ variant_sets() {  # the --set arguments of a variant, in VARIANT_SETS
     symplectic) VARIANT_SETS=(--set physics.integrator=symplectic) ;;
     laminar) VARIANT_SETS=(--set physics.viscosity=laminar) ;;
     alpha0.01) VARIANT_SETS=(--set physics.artificial_alpha=0.01) ;;
-    *) echo "ko_front.sh: unknown variant '$1' (symplectic, laminar, alpha0.01)" >&2; exit 2 ;;
+    loglaw) VARIANT_SETS=(--set physics.wall_shear=log-law) ;;
+    # the laboratory's Reynolds number in the law of the wall: water's nu at L = 0.146 m
+    # (Koshizuka & Oka's column) scaled to L = 1 m, nu (1 / 0.146)^1.5 = 1.79e-5 m^2/s
+    loglaw_lab) VARIANT_SETS=(--set physics.wall_shear=log-law --set material.0.viscosity=0.01792) ;;
+    loglaw_symplectic) VARIANT_SETS=(--set physics.wall_shear=log-law --set physics.integrator=symplectic) ;;
+    loglaw_bf0) VARIANT_SETS=(--set physics.wall_shear=log-law --set physics.viscosity_bound_factor=0) ;;
+    bf0) VARIANT_SETS=(--set physics.viscosity_bound_factor=0) ;;
+    *) echo "ko_front.sh: unknown variant '$1' (symplectic, laminar, alpha0.01, loglaw, loglaw_lab, loglaw_symplectic, loglaw_bf0, bf0)" >&2; exit 2 ;;
   esac
 }
 args=()

@@ -157,6 +157,9 @@ struct PhysicsSpec {
   double cfl = 0.2;
   std::string boundary = "dbc";
   std::string wall_tension = "allow";     // "allow" or "none": fluid-wall pairs floor p at 0
+  // "none" or "log-law": a turbulent wall-shear model (Spalding's law of the wall on every
+  // wetted wall surface; boundaries/wall_shear/wall_shear.h). Newtonian materials only.
+  std::string wall_shear = "none";
   std::string mdbc_slip = "no-slip-wall";    // mdbc only: "no-slip", "free-slip", "density", "no-slip-viscous" or "no-slip-wall"
   // "clamp" or "none"; empty: the module's default ("clamp" for mdbc and ghost, "none" for
   // dbc, which has no wall normals). boundaries/contact/wall_contact.h.

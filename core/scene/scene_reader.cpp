@@ -480,7 +480,7 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                  "still_water_height", "gamma", "background_pressure", "viscosity", "artificial_alpha",
                  "viscosity_bound_factor", "density_diffusion", "density_diffusion_delta",
                  "integrator", "verlet_steps", "verlet_filter", "cfl", "boundary", "initial_density", "shear_rate", "fda_rate",
-                 "viscous_form", "viscous_moments", "wall_mirror", "wall_viscous_velocity", "viscous_dt_relaxation", "mdbc_slip", "wall_tension",
+                 "viscous_form", "viscous_moments", "wall_mirror", "wall_viscous_velocity", "viscous_dt_relaxation", "mdbc_slip", "wall_tension", "wall_shear",
                  "wall_contact", "wall_contact_distance", "corrected_condition_max", "noslip_extrapolation", "ghost_inviscid_velocity", "boundary_update", "shifting", "shifting_coefficient",
                  "shifting_free_surface"});
   static const Choices<KernelKind> kernels{{"wendland", KernelKind::wendland},
@@ -556,6 +556,8 @@ void Reader::read_physics(const Tbl& p, PhysicsSpec& ph) {
                                           {"no-slip-wall", "no-slip-wall"}};
   static const Choices<std::string> tensions{{"allow", "allow"}, {"none", "none"}};
   if (const auto wt = opt_choice(p, "wall_tension", tensions)) ph.wall_tension = *wt;
+  static const Choices<std::string> shears{{"none", "none"}, {"log-law", "log-law"}};
+  if (const auto ws = opt_choice(p, "wall_shear", shears)) ph.wall_shear = *ws;
   static const Choices<std::string> contacts{{"clamp", "clamp"}, {"none", "none"}};
   if (const auto wc = opt_choice(p, "wall_contact", contacts)) {
     if (*wc == "clamp" && ph.boundary == "dbc")
@@ -808,6 +810,19 @@ Scene Reader::convert(toml::table& doc) {
   }
   Names material_names;
   for (const auto& m : sc.materials) material_names.push_back(m.name);
+  // The wall function's law needs a fixed viscosity (the fluid's material is the first).
+  if (sc.physics.wall_shear == "log-law") {
+    const Tbl p = sub(root, "physics");
+    const MaterialSpec& m = sc.materials.front();
+    if (m.non_newtonian())
+      fail(p.get("wall_shear"), p.key("wall_shear"),
+           fmt::format("'log-law' is the law of the wall of a Newtonian turbulent flow; material '{}' has "
+                       "rheology '{}' (use 'none')", m.name, m.rheology));
+    if (!(m.viscosity > 0))
+      fail(p.get("wall_shear"), p.key("wall_shear"),
+           fmt::format("'log-law' needs the material's viscosity (> 0 Pa s); material '{}' has {:g}", m.name,
+                       m.viscosity));
+  }
 
   // Bodies (before the walls that name them).
   for (const Tbl& b : tables(root, "body")) {

@@ -29,6 +29,7 @@
 #include "boundaries/contact/wall_contact.h"
 #include "boundaries/ghost/ghost_pass.h"
 #include "boundaries/mdbc/mdbc_pass.h"
+#include "boundaries/wall_shear/wall_shear.h"
 
 namespace breach {
 
@@ -298,6 +299,7 @@ class Engine final : public EngineBase {
       }
     }
     if (s_.force_body >= 0) body_force_.resize(n_);
+    if (s_.wall_shear) wall_share_.resize(n_);  // S_k of the wall function's patches (wall_shear.h)
     if (s_.shifting != ShiftingKind::none) shift_.resize(n_);  // grad C, div r (core/physics/shifting.h)
     if (s_.compensated_positions) {  // the positions' rounding remainders (integrators.h)
       pos_carry_.resize(n_);
@@ -306,7 +308,7 @@ class Engine final : public EngineBase {
     boundary_ = make_boundary_module(s_.boundary, s_.boundary_options);
     // The ghost offsets: the mDBC and ghost modules' nodes, and the wall depths of the distance
     // mirror (physics.wall_mirror = "distance", DBC walls with a non-Newtonian fluid).
-    if (uses_ghost_offsets(boundary_->prepare_kind()) || s_.wall_mirror_distance) {
+    if (uses_ghost_offsets(boundary_->prepare_kind()) || s_.wall_mirror_distance || s_.wall_shear) {
       std::vector<Real4> g(n_, Real4{0, 0, 0, 0});
       for (std::size_t i = 0; i < n_ && i < s_.ghost_offset.size(); ++i)
         g[i] = Real4{s_.ghost_offset[i][0], s_.ghost_offset[i][1], s_.ghost_offset[i][2], s_.ghost_offset[i][3]};
@@ -366,7 +368,7 @@ class Engine final : public EngineBase {
                     nl_index_.bytes() + nl_count_.bytes() + cells_.bytes() + tmp4_.bytes() +
                     tmp_u32_.bytes() + flags_.bytes() + vel_rho_prev_.bytes() + pos0_.bytes() +
                     vel_rho0_.bytes() + sps_.bytes() + nu_.bytes() + rate_.bytes() + ghost_.bytes() +
-                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + contact_wall_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes() +
+                    viscous_vel_.bytes() + body_force_.bytes() + contact_count_.bytes() + contact_wall_.bytes() + wall_share_.bytes() + shift_.bytes() + pos_carry_.bytes() + pos_build_.bytes() + node_fluid_.bytes() +
                     node_index_.bytes() + node_count_.bytes();
     return n_ ? b / n_ : 0;
   }
@@ -965,17 +967,41 @@ class Engine final : public EngineBase {
   // The boundary module's device pass (one dispatch point, like the kernel's), before every
   // force pass; and before a snapshot (mDBC, Marrone ghosts: the boundary state is derived
   // from the fluid), so that the snapshot shows what the force pass sees.
+  // The bodies' imposed velocities at t_ (no displacement), for the passes that read a wall's
+  // velocity between steps.
+  BodyKinematics bodies_now() const {
+    BodyKinematics bk;
+    bk.n = s_.motion.size();
+    for (int b = 0; b < bk.n && b < kMaxBodies; ++b) {
+      const Vec3d v = s_.motion.velocity(b, t_);
+      bk.velocity[b] = Vec3{real(v[0]), real(v[1]), real(v[2])};
+      bk.delta[b] = Vec3{0, 0, 0};
+    }
+    return bk;
+  }
+
+  // physics.wall_shear = "log-law" (boundaries/wall_shear/wall_shear.h): the wall function's
+  // two passes, after the force pass, adding the wall shear to ace_drho (and to the force
+  // probe's body_force).
+  template <class Kernel>
+  void wall_shear_pass(const Kernel& k, code_t force_code) {
+    Exec::for_each(n_, WallShearNodePass<Kernel>{grid(), k, real(s_.mass_fluid), real(s_.dp), pos_.data(),
+                                                 vel_rho_.data(), ghost_.data(), wall_share_.data()});
+    WallShearPass<Kernel> w{grid(), neighbour_list(), k, real(s_.dp), real(std::pow(s_.dp, s_.dim - 1)),
+                            real(s_.wall_shear_nu), bodies_now(), pos_.data(), vel_rho_.data(), ghost_.data(),
+                            wall_share_.data(), ace_drho_.data()};
+    if (body_force_.size()) {
+      w.force_code = force_code;
+      w.body_force = body_force_.data();
+    }
+    Exec::for_each(n_, w);
+  }
+
   template <class Kernel>
   void boundary_pass(const Kernel& k) {
     const BoundaryPrepareKind prep = boundary_->prepare_kind();
     if (prep != BoundaryPrepareKind::none) {
-      BodyKinematics bk;
-      bk.n = s_.motion.size();
-      for (int b = 0; b < bk.n && b < kMaxBodies; ++b) {
-        const Vec3d v = s_.motion.velocity(b, t_);
-        bk.velocity[b] = Vec3{real(v[0]), real(v[1]), real(v[2])};
-        bk.delta[b] = Vec3{0, 0, 0};
-      }
+      const BodyKinematics bk = bodies_now();
       if (prep == BoundaryPrepareKind::ghost_nodes) {
         MdbcPass<Kernel> m{grid(), k, real(s_.mass_fluid), real(s_.rho0), s_.dim,
                            boundary_->options().slip, bk, pos_.data(), ghost_.data(),
@@ -1046,6 +1072,7 @@ class Engine final : public EngineBase {
         throw std::logic_error("the SPH-rate Morris force pass was picked for a scene with another route");
     }
     Exec::for_each_lanes(e.n_, e.force_lanes_, f);
+    if (e.s_.wall_shear) e.wall_shear_pass(k, f.p.force_code);
   }
 
   // Whether the force pass must carry shifting's sums, the force probe or the viscous
@@ -1201,6 +1228,7 @@ class Engine final : public EngineBase {
   std::unique_ptr<BoundaryModule> boundary_;
   Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_, ghost_, body_force_;
   Buffer<Exec, Real4> contact_edges_;  // the convex edges of the walls (a few entries; clamp.h)
+  Buffer<Exec, real> wall_share_;  // physics.wall_shear: each patch's S_k, rewritten by every force pass
   Buffer<Exec, Real4> viscous_vel_;  // the boundary module's no-slip velocities (rule viscous_velocity_field)
   // The field the boundary module writes, or null: only a module whose rule says it has one
   // (with physics.wall_viscous_velocity = "rest" the field holds zeros the module must keep).

@@ -50,6 +50,7 @@ std::vector<std::string> SolverSetup::active_effects() const {
   if (boundary_options.update_predictor_only) e.push_back("boundary_update:predictor");
   if (!wall_tension) e.push_back("wall_tension:none");
   if (wall_contact_distance > 0) e.push_back("wall_contact:clamp");
+  if (wall_shear) e.push_back("wall_shear:log-law");
   if (shifting != ShiftingKind::none)
     e.push_back(fmt::format("shifting:{}(A={:g},tfs={:g})", to_string(shifting), shifting_coefficient,
                             shifting_free_surface));
@@ -212,7 +213,13 @@ SolverSetup make_setup(const Scene& scene, const ParticleSet& particles) {
                     : ph.verlet_filter                     ? *ph.verlet_filter
                     : (has_normals || s.non_newtonian)     ? 0.1
                                                            : 0.0;
-  if (has_normals || s.wall_mirror_distance) {  // the ghost offsets, also the distance mirror's wall depths
+  // physics.wall_shear: the wall function reads the ghost offsets (its patches' surface and
+  // normal) behind any module; its law needs a viscosity, which a non-Newtonian law's varies.
+  if (ph.wall_shear == "log-law") {  // the reader holds it to a Newtonian material with a viscosity
+    s.wall_shear = true;
+    s.wall_shear_nu = mat.viscosity / mat.density;
+  }
+  if (has_normals || s.wall_mirror_distance || s.wall_shear) {  // the ghost offsets, also the distance mirror's wall depths
     const WallNormals wn = compute_wall_normals(scene, particles);
     pack_ghost_offsets(wn, s.ghost_offset, s.convex_edges);
   }
@@ -318,6 +325,7 @@ std::size_t estimate_bytes_per_particle(const SolverSetup& s, bool list) {
   b += s.integrator == IntegratorKind::verlet ? 16 : 32;
   if (s.viscosity == ViscosityKind::laminar_sps) b += 24;
   if (!s.ghost_offset.empty()) b += 16;  // mdbc / ghost: ghost-node offsets
+  if (s.wall_shear) b += 4;              // the wall function's patch sums S_k
   // ghost: the no-slip velocities of the viscous terms (Engine::viscous_vel_)
   if ((make_boundary_module(s.boundary, s.boundary_options)->pair_rule().viscous_velocity_field &&
        s.viscosity != ViscosityKind::artificial) ||

@@ -52,6 +52,10 @@ struct SolverSetup {
   // and the velocity gradient is 0 (DualSPHysics' NN fork), read from a zeroed viscous
   // velocity field (Engine::viscous_vel_)
   bool wall_viscous_rest = false;
+  // physics.wall_shear = "log-law": the wall function of boundaries/wall_shear (needs the wall
+  // offsets), at the material's kinematic viscosity wall_shear_nu (m^2/s)
+  bool wall_shear = false;
+  double wall_shear_nu = 0;
   double eta_rest = 0;       // apparent viscosity at rate 0 (the floor), Pa s: the stiffest case
   double dt_viscous_rest = 0;  // CFL h^2 / (lambda eta_rest / rho0), s: the step it would force
   Vec3d gravity{0, 0, -9.81};

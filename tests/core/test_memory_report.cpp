@@ -27,6 +27,9 @@ TEST(MemoryReport, CheckEstimateEqualsEngineAllocation) {
       {"gate3d_carbopol.toml", {"physics.viscous_form=constitutive"}},
       {"gate3d_carbopol.toml", {"run.neighbour_list=on"}},
       {"gate3d_water.toml", {"physics.boundary=mdbc"}},
+      // the wall-shear model: the wall offsets (also behind DBC walls) and the patch sums
+      {"gate3d_water.toml", {"physics.wall_shear=log-law"}},
+      {"gate3d_water.toml", {"physics.wall_shear=log-law", "physics.boundary=mdbc"}},
       // Marrone ghosts: node offsets; with a viscous term also the no-slip velocity field
       {"gate3d_water.toml", {"physics.boundary=ghost"}},
       {"gate3d_water.toml", {"physics.boundary=ghost", "physics.viscosity=laminar"}},

@@ -156,6 +156,11 @@ INSTANTIATE_TEST_SUITE_P(
         // Verlet (the corrector's and the leapfrog's update).
         std::vector<std::string>{"physics.shifting=nofixed", "physics.shifting_free_surface=2.75"},
         std::vector<std::string>{"physics.shifting=full", "physics.integrator=verlet"},
+        // The wall-shear model's two passes (boundaries/wall_shear), behind DBC walls (the rising
+        // gate's velocity in the relative one) and behind slipping mDBC walls.
+        std::vector<std::string>{"physics.wall_shear=log-law"},
+        std::vector<std::string>{"physics.wall_shear=log-law", "physics.boundary=mdbc", "physics.mdbc_slip=free-slip",
+                                 "physics.viscosity=laminar"},
         // One neighbour list serving up to 10 steps (run.neighbour_list_steps): no sort between
         // builds, the drift check, mDBC's ghost-node queries on the unsorted grid.
         std::vector<std::string>{"run.neighbour_list=on", "run.neighbour_list_steps=10", "physics.boundary=mdbc"},

@@ -526,6 +526,9 @@ const BadCase kBadCases[] = {
      "only used with boundary = 'ghost' (mDBC chooses its velocities with physics.mdbc_slip); got boundary = 'mdbc'"},
     {"boundary_update_with_dbc.toml", {}, nullptr, 17, "physics.boundary_update",
      "only used with boundary = 'mdbc' or 'ghost' (DBC walls have no boundary pass); got boundary = 'dbc'"},
+    {"wall_shear_non_newtonian.toml", {}, nullptr, 17, "physics.wall_shear",
+     "'log-law' is the law of the wall of a Newtonian turbulent flow; material 'gel' has rheology 'bingham'"},
+    {"wall_shear_unknown.toml", {}, nullptr, 16, "physics.wall_shear", "'loglaw'"},
     {"boundary_update_with_verlet.toml", {}, nullptr, 18, "physics.boundary_update",
      "'predictor' skips the boundary pass of the Symplectic corrector; integrator = 'verlet' has one"},
 };

@@ -74,5 +74,21 @@ TEST(Film, InclinedFilmWithDbcRunsFast) {
   EXPECT_GT(r.surface_ratio, 1.03);
 }
 
+// The wall-shear model (physics.wall_shear = "log-law", boundaries/wall_shear/wall_shear.h) on a
+// bed that slips in the viscous terms (mDBC, mdbc_slip = "free-slip"): the law of the wall is
+// then the bed's only friction. At the film's Re_y ~ 1e-3 it is the sublayer's tau_w = mu U / y,
+// the stress of a linear profile from the wall to each particle, which is the parabola's to
+// O(y / H): measured L2 3.3 %, surface +3.6 %. The bounds: 5 % and 6 %, against the 7.2 % and +8 %
+// of DBC's no-slip. Without the model the same bed lets the film accelerate freely (g_x t =
+// 0.15 m/s at 1.5 s, 7.5x the surface speed): the model carries the whole wall stress, with
+// the right magnitude (a share S_k normalised wrongly by 2 would give +100 % or -50 %).
+TEST(Film, WallShearModelHoldsTheFilmOnASlippingBed) {
+  const FilmResult r = run_film({"physics.boundary=mdbc", "physics.mdbc_slip=free-slip", "physics.wall_shear=log-law"});
+  EXPECT_LT(r.l2, 0.05);
+  EXPECT_NEAR(r.surface_ratio, 1.0, 0.06);
+  const FilmResult slip = run_film({"physics.boundary=mdbc", "physics.mdbc_slip=free-slip"});
+  EXPECT_GT(slip.surface_ratio, 3.0);
+}
+
 }  // namespace
 }  // namespace breach
