@@ -132,6 +132,15 @@ add_test(NAME validation.swe_bed_friction_regenerates
                  cmp validation/results/cpu-2026-12-25-s37/swe_bed_friction.md $1"
           _ ${CMAKE_CURRENT_BINARY_DIR}/swe_bed_friction.md)
 set_tests_properties(validation.swe_bed_friction_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+# Session 38's wall-shear table (validation/results/gpu-2026-12-25-s38/ko_wall_shear.md, .csv) must
+# come back to the byte from the committed runs (validation/scripts/ko_wall_shear_figures.sh).
+add_test(NAME validation.ko_wall_shear_report_regenerates
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/with_python.sh ${BREACH_PYTHON} "numpy, matplotlib, tomllib" ${PROJECT_SOURCE_DIR}
+          sh -c "rm -rf $1 && PYTHON=\"$PYTHON\" bash validation/scripts/ko_wall_shear_figures.sh $1 && \
+                 cmp validation/results/gpu-2026-12-25-s38/ko_wall_shear.md $1/ko_wall_shear.md && \
+                 cmp validation/results/gpu-2026-12-25-s38/ko_wall_shear.csv $1/ko_wall_shear.csv"
+          _ ${CMAKE_CURRENT_BINARY_DIR}/ko_wall_shear)
+set_tests_properties(validation.ko_wall_shear_report_regenerates PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 # paper/gate_release.py splits a tip's lag into the gate's share and the channel's: on made-up
 # runs, a delayed release goes to the first and a braked tip to the second, and a resumed run's
 # wall time is estimated for the whole run.

@@ -1,13 +1,21 @@
 // The law of the wall of the wall-shear model (boundaries/wall_shear/wall_shear.h): Spalding's
 // formula inverted for u+ at a given Re_y = U y / nu, against the formula itself evaluated in
 // double precision, and its two limits (the viscous sublayer's tau_w = mu U / y, the log law
-// u+ = ln(y+) / kappa + B). The discretisation is tested on a flow: the Nusselt film on a
-// slipping bed (tests/validation/test_film.cpp).
+// u+ = ln(y+) / kappa + B). The discretisation: both passes once over a flat bed under fluid
+// on a square lattice moving along it (periodic in x), where the bed's force on the fluid must be
+// the law's stress on the bed's area: exactly, for a film one particle thick; between the law's
+// stresses at the first and the last fluid row within reach, for a deep layer; zero relative to
+// a wall that moves with the fluid. And on a flow: the Nusselt film on a slipping bed
+// (tests/validation/test_film.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "boundaries/wall_shear/wall_shear.h"
+#include "core/exec/exec_cpu.h"
+#include "core/kernels/wendland_c2.h"
+#include "core/neighbours/cell_list.h"
 
 namespace breach {
 namespace {
@@ -61,6 +69,107 @@ TEST(WallShear, PatchesAreTheFirstLayer) {
   EXPECT_TRUE(is_shear_patch(Real4{0, 0, dp, 0}, dp));            // depth dp / 2
   EXPECT_FALSE(is_shear_patch(Real4{0, 0, real(3) * dp, 0}, dp));  // depth 1.5 dp: second layer
   EXPECT_FALSE(is_shear_patch(Real4{0, 0, 0, 0}, dp));             // no wetted surface
+}
+
+constexpr double kDp = 0.01, kL = 0.4, kNu = 1e-6, kRho = 1000;
+
+// The bed's force on the fluid (N per metre of depth, x and z) from one evaluation of both passes:
+// three wall layers at z = -(k + 1/2) dp (ghost offsets across the surface z = 0, as
+// boundaries/normals computes them for a flat wall) under `rows` rows of fluid at z = (j + 1/2) dp
+// moving at u in x; the wall has code `wall` and, a body, moves at wall_velocity.
+Vec3 bed_force(int rows, real u, code_t wall, Vec3 wall_velocity) {
+  const double h = std::sqrt(2.0) * kDp;
+  DomainSpec d;
+  d.dim = 2;
+  d.min = {0, 0, -0.1};
+  d.max = {kL, 0, 0.2};
+  d.periodic = {true, false, false};
+  std::vector<Real4> pos, vr, ghost;
+  const int nx = int(std::lround(kL / kDp));
+  for (int i = 0; i < nx; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const double z = -(k + 0.5) * kDp;
+      pos.push_back(Real4{real((i + 0.5) * kDp), 0, real(z), code_as_real(wall)});
+      vr.push_back(Real4{wall_velocity.x, 0, wall_velocity.z, real(kRho)});
+      ghost.push_back(Real4{0, 0, real(-2 * z), 0});
+    }
+    for (int j = 0; j < rows; ++j) {
+      pos.push_back(Real4{real((i + 0.5) * kDp), 0, real((j + 0.5) * kDp), code_as_real(kFluid)});
+      vr.push_back(Real4{u, 0, 0, real(kRho)});
+      ghost.push_back(Real4{0, 0, 0, 0});
+    }
+  }
+  const std::size_t n = pos.size();
+  Buffer<CpuExec, Real4> bpos, bvr, bghost, tmp, ace;
+  bpos.upload(pos);
+  bvr.upload(vr);
+  bghost.upload(ghost);
+  CellList<CpuExec> cells(d, 2 * h, n);
+  cells.sort(bpos.data(), n);
+  cells.permute(bpos, tmp);
+  cells.permute(bvr, tmp);
+  cells.permute(bghost, tmp);
+  ace.upload(std::vector<Real4>(n, Real4{0, 0, 0, 0}));
+  Buffer<CpuExec, real> share(n);
+  const WendlandC2 k = WendlandC2::make(h, 2);
+  const real mass = real(kRho * kDp * kDp);
+  CpuExec::for_each(n, WallShearNodePass<WendlandC2>{cells.view(), k, mass, real(kDp), bpos.data(), bvr.data(),
+                                                     bghost.data(), share.data()});
+  BodyKinematics bodies;
+  bodies.n = 1;
+  bodies.velocity[0] = wall_velocity;
+  bodies.delta[0] = Vec3{0, 0, 0};
+  CpuExec::for_each(n, WallShearPass<WendlandC2>{cells.view(), NeighbourListView{}, k, real(kDp), real(kDp), real(kNu),
+                                                 bodies, bpos.data(), bvr.data(), bghost.data(), share.data(),
+                                                 ace.data()});
+  const std::vector<Real4> a = ace.download(), p = bpos.download();
+  double fx = 0, fz = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_fluid(code_of(p[i]))) {
+      EXPECT_EQ(a[i].x, 0) << "a wall particle got a force";
+      continue;
+    }
+    fx += double(mass) * a[i].x;
+    fz += double(mass) * a[i].z;
+  }
+  return Vec3{real(fx), 0, real(fz)};
+}
+
+// A film one particle thick: every patch's force goes to the one row, whole, so the bed's force
+// is the law's stress at y = dp / 2 on the bed's length, to float rounding.
+TEST(WallShear, ThinFilmCarriesThePatchesWholeStress) {
+  const real u = real(1.0);
+  const Vec3 f = bed_force(1, u, kFixedWall, Vec3{0, 0, 0});
+  const double expected = -kL * kRho * double(wall_shear_utau2(u, real(0.5 * kDp), real(kNu)));
+  std::printf("thin film: bed force %.5f N/m, the law's %.5f N/m\n", double(f.x), expected);
+  EXPECT_NEAR(f.x / expected, 1.0, 1e-4);
+  EXPECT_NEAR(f.z, 0.0, 1e-6 * std::fabs(expected));
+}
+
+// A deep layer: the fluid rows within a kernel support of the first wall layer (y = dp/2 and
+// 3 dp/2 here) share it, each at its own y, so the force lies between the law's stresses there
+// (u_tau^2 falls by 21 % from the one to the other at U = 1 m/s; an error of 2 in the share
+// would leave the interval).
+TEST(WallShear, DeepLayerForceLiesBetweenTheLawsStressesOfItsRows) {
+  const real u = real(1.0);
+  const Vec3 f = bed_force(10, u, kFixedWall, Vec3{0, 0, 0});
+  const double hi = kL * kRho * double(wall_shear_utau2(u, real(0.5 * kDp), real(kNu)));
+  const double lo = kL * kRho * double(wall_shear_utau2(u, real(1.5 * kDp), real(kNu)));
+  std::printf("deep layer: bed force %.5f N/m, the law's between %.5f and %.5f N/m\n", double(f.x), -hi, -lo);
+  EXPECT_LT(-f.x, hi);
+  EXPECT_GT(-f.x, lo);
+  EXPECT_LT(lo / hi, 0.85);
+}
+
+// Relative to the wall: a bed (a body) moving with the fluid takes nothing; one moving at twice its
+// speed pushes it forward as the fixed bed holds it back.
+TEST(WallShear, ForceFollowsTheVelocityRelativeToTheWall) {
+  const real u = real(1.0);
+  const Vec3 fixed = bed_force(10, u, kFixedWall, Vec3{0, 0, 0});
+  const Vec3 along = bed_force(10, u, kBodyBase, Vec3{u, 0, 0});
+  const Vec3 ahead = bed_force(10, u, kBodyBase, Vec3{2 * u, 0, 0});
+  EXPECT_EQ(along.x, 0);
+  EXPECT_NEAR(ahead.x / -fixed.x, 1.0, 1e-5);
 }
 
 }  // namespace

@@ -80,8 +80,10 @@ TEST(Film, InclinedFilmWithDbcRunsFast) {
 // the stress of a linear profile from the wall to each particle, which is the parabola's to
 // O(y / H): measured L2 3.3 %, surface +3.6 %. The bounds: 5 % and 6 %, against the 7.2 % and +8 %
 // of DBC's no-slip. Without the model the same bed lets the film accelerate freely (g_x t =
-// 0.15 m/s at 1.5 s, 7.5x the surface speed): the model carries the whole wall stress, with
-// the right magnitude (a share S_k normalised wrongly by 2 would give +100 % or -50 %).
+// 0.15 m/s at 1.5 s, 7.5x the surface speed): the model carries the whole wall stress. (In the
+// sublayer the film is not sensitive to the stress's size: the balance fixes the stress, and a
+// stress law half as strong would only double the slip of the first row, +5 % at the surface.
+// The size is checked exactly on a lattice in tests/boundaries/test_wall_shear.cpp.)
 TEST(Film, WallShearModelHoldsTheFilmOnASlippingBed) {
   const FilmResult r = run_film({"physics.boundary=mdbc", "physics.mdbc_slip=free-slip", "physics.wall_shear=log-law"});
   EXPECT_LT(r.l2, 0.05);
