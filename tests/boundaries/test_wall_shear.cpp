@@ -71,34 +71,37 @@ TEST(WallShear, PatchesAreTheFirstLayer) {
   EXPECT_FALSE(is_shear_patch(Real4{0, 0, 0, 0}, dp));             // no wetted surface
 }
 
-constexpr double kDp = 0.01, kL = 0.4, kNu = 1e-6, kRho = 1000;
+constexpr double kDp = 0.01, kL = 0.4, kW = 0.1, kNu = 1e-6, kRho = 1000;
 
-// The bed's force on the fluid (N per metre of depth, x and z) from one evaluation of both passes:
-// three wall layers at z = -(k + 1/2) dp (ghost offsets across the surface z = 0, as
+// The bed's force on the fluid per unit of bed area (Pa; x and z) from one evaluation of both
+// passes: three wall layers at z = -(k + 1/2) dp (ghost offsets across the surface z = 0, as
 // boundaries/normals computes them for a flat wall) under `rows` rows of fluid at z = (j + 1/2) dp
-// moving at u in x; the wall has code `wall` and, a body, moves at wall_velocity.
-Vec3 bed_force(int rows, real u, code_t wall, Vec3 wall_velocity) {
-  const double h = std::sqrt(2.0) * kDp;
+// moving at u in x, periodic in x (and y in 3D: a bed kL x kW); h = sqrt(dim) dp, the scenes'
+// default. The wall has code `wall` and, a body, moves at wall_velocity.
+Vec3 bed_force(int dim, int rows, real u, code_t wall, Vec3 wall_velocity) {
+  const double h = std::sqrt(double(dim)) * kDp;
   DomainSpec d;
-  d.dim = 2;
+  d.dim = dim;
   d.min = {0, 0, -0.1};
-  d.max = {kL, 0, 0.2};
-  d.periodic = {true, false, false};
+  d.max = {kL, dim == 3 ? kW : 0.0, 0.2};
+  d.periodic = {true, dim == 3, false};
   std::vector<Real4> pos, vr, ghost;
-  const int nx = int(std::lround(kL / kDp));
-  for (int i = 0; i < nx; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      const double z = -(k + 0.5) * kDp;
-      pos.push_back(Real4{real((i + 0.5) * kDp), 0, real(z), code_as_real(wall)});
-      vr.push_back(Real4{wall_velocity.x, 0, wall_velocity.z, real(kRho)});
-      ghost.push_back(Real4{0, 0, real(-2 * z), 0});
+  const int nx = int(std::lround(kL / kDp)), ny = dim == 3 ? int(std::lround(kW / kDp)) : 1;
+  for (int i = 0; i < nx; ++i)
+    for (int jy = 0; jy < ny; ++jy) {
+      const real y = dim == 3 ? real((jy + 0.5) * kDp) : real(0);
+      for (int k = 0; k < 3; ++k) {
+        const double z = -(k + 0.5) * kDp;
+        pos.push_back(Real4{real((i + 0.5) * kDp), y, real(z), code_as_real(wall)});
+        vr.push_back(Real4{wall_velocity.x, 0, wall_velocity.z, real(kRho)});
+        ghost.push_back(Real4{0, 0, real(-2 * z), 0});
+      }
+      for (int j = 0; j < rows; ++j) {
+        pos.push_back(Real4{real((i + 0.5) * kDp), y, real((j + 0.5) * kDp), code_as_real(kFluid)});
+        vr.push_back(Real4{u, 0, 0, real(kRho)});
+        ghost.push_back(Real4{0, 0, 0, 0});
+      }
     }
-    for (int j = 0; j < rows; ++j) {
-      pos.push_back(Real4{real((i + 0.5) * kDp), 0, real((j + 0.5) * kDp), code_as_real(kFluid)});
-      vr.push_back(Real4{u, 0, 0, real(kRho)});
-      ghost.push_back(Real4{0, 0, 0, 0});
-    }
-  }
   const std::size_t n = pos.size();
   Buffer<CpuExec, Real4> bpos, bvr, bghost, tmp, ace;
   bpos.upload(pos);
@@ -111,15 +114,16 @@ Vec3 bed_force(int rows, real u, code_t wall, Vec3 wall_velocity) {
   cells.permute(bghost, tmp);
   ace.upload(std::vector<Real4>(n, Real4{0, 0, 0, 0}));
   Buffer<CpuExec, real> share(n);
-  const WendlandC2 k = WendlandC2::make(h, 2);
-  const real mass = real(kRho * kDp * kDp);
+  const WendlandC2 k = WendlandC2::make(h, dim);
+  const real mass = real(kRho * std::pow(kDp, dim));
   CpuExec::for_each(n, WallShearNodePass<WendlandC2>{cells.view(), k, mass, real(kDp), bpos.data(), bvr.data(),
                                                      bghost.data(), share.data()});
   BodyKinematics bodies;
   bodies.n = 1;
   bodies.velocity[0] = wall_velocity;
   bodies.delta[0] = Vec3{0, 0, 0};
-  CpuExec::for_each(n, WallShearPass<WendlandC2>{cells.view(), NeighbourListView{}, k, real(kDp), real(kDp), real(kNu),
+  CpuExec::for_each(n, WallShearPass<WendlandC2>{cells.view(), NeighbourListView{}, k, real(kDp),
+                                                 real(std::pow(kDp, dim - 1)), real(kNu),
                                                  bodies, bpos.data(), bvr.data(), bghost.data(), share.data(),
                                                  ace.data()});
   const std::vector<Real4> a = ace.download(), p = bpos.download();
@@ -132,42 +136,48 @@ Vec3 bed_force(int rows, real u, code_t wall, Vec3 wall_velocity) {
     fx += double(mass) * a[i].x;
     fz += double(mass) * a[i].z;
   }
-  return Vec3{real(fx), 0, real(fz)};
+  const double area = dim == 3 ? kL * kW : kL;
+  return Vec3{real(fx / area), 0, real(fz / area)};
 }
 
 // A film one particle thick: every patch's force goes to the one row, whole, so the bed's force
-// is the law's stress at y = dp / 2 on the bed's length, to float rounding.
+// is the law's stress at y = dp / 2 on the bed's area, to float rounding; in 2D and 3D.
 TEST(WallShear, ThinFilmCarriesThePatchesWholeStress) {
   const real u = real(1.0);
-  const Vec3 f = bed_force(1, u, kFixedWall, Vec3{0, 0, 0});
-  const double expected = -kL * kRho * double(wall_shear_utau2(u, real(0.5 * kDp), real(kNu)));
-  std::printf("thin film: bed force %.5f N/m, the law's %.5f N/m\n", double(f.x), expected);
-  EXPECT_NEAR(f.x / expected, 1.0, 1e-4);
-  EXPECT_NEAR(f.z, 0.0, 1e-6 * std::fabs(expected));
+  const double expected = -kRho * double(wall_shear_utau2(u, real(0.5 * kDp), real(kNu)));
+  for (int dim : {2, 3}) {
+    const Vec3 f = bed_force(dim, 1, u, kFixedWall, Vec3{0, 0, 0});
+    std::printf("thin film, %dD: bed stress %.6f Pa, the law's %.6f Pa\n", dim, double(f.x), expected);
+    EXPECT_NEAR(f.x / expected, 1.0, 1e-4) << dim << "D";
+    EXPECT_NEAR(f.z, 0.0, 1e-6 * std::fabs(expected)) << dim << "D";
+  }
 }
 
 // A deep layer: the fluid rows within a kernel support of the first wall layer (y = dp/2 and
-// 3 dp/2 here) share it, each at its own y, so the force lies between the law's stresses there
-// (u_tau^2 falls by 21 % from the one to the other at U = 1 m/s; an error of 2 in the share
-// would leave the interval).
+// 3 dp/2 in 2D, also 5 dp/2 in 3D) share it, each at its own y, so the stress lies between the
+// law's at the first row and at the last (u_tau^2 falls by 21 % from dp/2 to 3 dp/2 at U = 1 m/s;
+// an error of 2 in the share would leave the interval).
 TEST(WallShear, DeepLayerForceLiesBetweenTheLawsStressesOfItsRows) {
   const real u = real(1.0);
-  const Vec3 f = bed_force(10, u, kFixedWall, Vec3{0, 0, 0});
-  const double hi = kL * kRho * double(wall_shear_utau2(u, real(0.5 * kDp), real(kNu)));
-  const double lo = kL * kRho * double(wall_shear_utau2(u, real(1.5 * kDp), real(kNu)));
-  std::printf("deep layer: bed force %.5f N/m, the law's between %.5f and %.5f N/m\n", double(f.x), -hi, -lo);
-  EXPECT_LT(-f.x, hi);
-  EXPECT_GT(-f.x, lo);
-  EXPECT_LT(lo / hi, 0.85);
+  for (int dim : {2, 3}) {
+    const Vec3 f = bed_force(dim, 10, u, kFixedWall, Vec3{0, 0, 0});
+    const double hi = kRho * double(wall_shear_utau2(u, real(0.5 * kDp), real(kNu)));
+    const double lo = kRho * double(wall_shear_utau2(u, real((dim == 3 ? 2.5 : 1.5) * kDp), real(kNu)));
+    std::printf("deep layer, %dD: bed stress %.6f Pa, the law's between %.6f and %.6f Pa\n", dim, double(f.x), -hi,
+                -lo);
+    EXPECT_LT(-f.x, hi) << dim << "D";
+    EXPECT_GT(-f.x, lo) << dim << "D";
+    EXPECT_LT(lo / hi, 0.85);
+  }
 }
 
 // Relative to the wall: a bed (a body) moving with the fluid takes nothing; one moving at twice its
 // speed pushes it forward as the fixed bed holds it back.
 TEST(WallShear, ForceFollowsTheVelocityRelativeToTheWall) {
   const real u = real(1.0);
-  const Vec3 fixed = bed_force(10, u, kFixedWall, Vec3{0, 0, 0});
-  const Vec3 along = bed_force(10, u, kBodyBase, Vec3{u, 0, 0});
-  const Vec3 ahead = bed_force(10, u, kBodyBase, Vec3{2 * u, 0, 0});
+  const Vec3 fixed = bed_force(2, 10, u, kFixedWall, Vec3{0, 0, 0});
+  const Vec3 along = bed_force(2, 10, u, kBodyBase, Vec3{u, 0, 0});
+  const Vec3 ahead = bed_force(2, 10, u, kBodyBase, Vec3{2 * u, 0, 0});
   EXPECT_EQ(along.x, 0);
   EXPECT_NEAR(ahead.x / -fixed.x, 1.0, 1e-5);
 }
