@@ -22,6 +22,7 @@
 #include "core/exec/exec_cpu.h"
 #include "core/kernels/wendland_c2.h"
 #include "core/neighbours/cell_list.h"
+#include "tests/support/sorted_particles.h"
 
 namespace breach {
 namespace {
@@ -71,16 +72,13 @@ Result run(const WallCase& s) {
         ghost.push_back(Real4{0, 0, real(s.far_ghosts ? 1.0 : -2 * z), 0});
       }
     }
-  const std::size_t n = pos.size();
-  Buffer<CpuExec, Real4> bpos, bvr, bghost, bvisc, tmp;
-  bpos.upload(pos);
-  bvr.upload(vr);
-  bghost.upload(ghost);
-  CellList<CpuExec> cells(d, 2 * h, n);
-  cells.sort(bpos.data(), n);
-  cells.permute(bpos, tmp);
-  cells.permute(bvr, tmp);
-  cells.permute(bghost, tmp);
+  testing::SortedParticles sp(d, 2 * h, pos, vr, ghost);
+  const std::size_t n = sp.n;
+  Buffer<CpuExec, Real4>& bpos = sp.pos;
+  Buffer<CpuExec, Real4>& bvr = sp.vel_rho;
+  Buffer<CpuExec, Real4>& bghost = sp.ghost;
+  Buffer<CpuExec, Real4> bvisc;
+  const CellList<CpuExec>& cells = sp.cells;
   BodyKinematics bodies;
   bodies.n = 1;
   bodies.velocity[0] = s.body_velocity;

@@ -16,6 +16,7 @@
 #include "core/exec/exec_cpu.h"
 #include "core/kernels/wendland_c2.h"
 #include "core/neighbours/cell_list.h"
+#include "tests/support/sorted_particles.h"
 
 namespace breach {
 namespace {
@@ -102,29 +103,24 @@ Vec3 bed_force(int dim, int rows, real u, code_t wall, Vec3 wall_velocity) {
         ghost.push_back(Real4{0, 0, 0, 0});
       }
     }
-  const std::size_t n = pos.size();
-  Buffer<CpuExec, Real4> bpos, bvr, bghost, tmp, ace;
-  bpos.upload(pos);
-  bvr.upload(vr);
-  bghost.upload(ghost);
-  CellList<CpuExec> cells(d, 2 * h, n);
-  cells.sort(bpos.data(), n);
-  cells.permute(bpos, tmp);
-  cells.permute(bvr, tmp);
-  cells.permute(bghost, tmp);
+  testing::SortedParticles sp(d, 2 * h, pos, vr, ghost);
+  const std::size_t n = sp.n;
+  Buffer<CpuExec, Real4>& bpos = sp.pos;
+  Buffer<CpuExec, Real4> ace;
+  const GridView cells = sp.cells.view();
   ace.upload(std::vector<Real4>(n, Real4{0, 0, 0, 0}));
   Buffer<CpuExec, real> share(n);
   const WendlandC2 k = WendlandC2::make(h, dim);
   const real mass = real(kRho * std::pow(kDp, dim));
-  CpuExec::for_each(n, WallShearNodePass<WendlandC2>{cells.view(), k, mass, real(kDp), bpos.data(), bvr.data(),
-                                                     bghost.data(), share.data()});
+  CpuExec::for_each(n, WallShearNodePass<WendlandC2>{cells, k, mass, real(kDp), bpos.data(), sp.vel_rho.data(),
+                                                     sp.ghost.data(), share.data()});
   BodyKinematics bodies;
   bodies.n = 1;
   bodies.velocity[0] = wall_velocity;
   bodies.delta[0] = Vec3{0, 0, 0};
-  CpuExec::for_each(n, WallShearPass<WendlandC2>{cells.view(), NeighbourListView{}, k, real(kDp),
+  CpuExec::for_each(n, WallShearPass<WendlandC2>{cells, NeighbourListView{}, k, real(kDp),
                                                  real(std::pow(kDp, dim - 1)), real(kNu),
-                                                 bodies, bpos.data(), bvr.data(), bghost.data(), share.data(),
+                                                 bodies, bpos.data(), sp.vel_rho.data(), sp.ghost.data(), share.data(),
                                                  ace.data()});
   const std::vector<Real4> a = ace.download(), p = bpos.download();
   double fx = 0, fz = 0;
