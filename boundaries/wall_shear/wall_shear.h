@@ -29,14 +29,17 @@
 // force, A tau_w, is shared among the fluid particles i in its kernel support in proportion to
 // V_i W_ik, so that they carry it whole:
 //     S_k = sum_i V_i W_ik            (WallShearNodePass, over fluid in front of x_k)
-//     a_i -= sum_k A u_tau,ik^2 W_ik / max(S_k, S_floor) t_ik   (WallShearPass)
+//     a_i -= sum_k A u_tau,ik^2 W_ik / max(S_k, S_full) t_ik   (WallShearPass)
 // with u_tau,ik from the law at U = |u_t| and y = max((x_i - x_s) . n_k, y_floor), u_t the
-// tangential part of v_i - v_wall(k), t_ik = u_t / |u_t|. Summed over i (m_i = rho_i V_i), the
-// fluid loses sum_k A rho u_tau^2 where u_tau is uniform: the wall's stress on its area, however
-// the particles lie. A patch with little fluid in its support (S_k < S_floor, a wet edge)
-// passes on the share S_k / S_floor of its stress: the dry bed ahead of a front takes none, and
-// the force does not jump as a patch wets. S_floor = 0.1 (a film one particle thick gives
-// about 0.2 with the Wendland kernel at h = sqrt(2) dp); y_floor = dp / 4.
+// tangential part of v_i - v_wall(k), t_ik = u_t / |u_t|. S_full is S_k under a film one
+// particle thick at rest on the lattice (wall_shear_full_share: about 0.23 in 2D and 0.25 in 3D
+// with the Wendland kernel at h = sqrt(dim) dp), the least fluid that covers a patch. Where
+// S_k >= S_full (a film or a deeper layer), the fluid loses sum_k A rho u_tau^2 when u_tau is
+// uniform: the wall's stress on its area, however the particles lie. Where the fluid covers a
+// patch only in part (spray, a broken front: S_k < S_full) it takes the share S_k / S_full of
+// the patch's stress, the wetted fraction: fluid columns every 2 dp take half the bed's stress,
+// not all of it. The dry bed ahead of a front takes none, and the force does not jump as a patch
+// wets. y_floor = dp / 4.
 //
 // What it is not. The wall function assumes a boundary layer in local equilibrium with the
 // velocity of the first particles; the front of a dam break is a developing layer, whose
@@ -47,6 +50,8 @@
 // Nusselt film does. The artificial viscosity's wall pairs are also kept
 // (physics.viscosity_bound_factor = 0 removes them).
 #pragma once
+
+#include <cmath>
 
 #include "core/exec/hd.h"
 #include "core/neighbours/cell_grid.h"
@@ -73,7 +78,8 @@ BREACH_HD real spalding_dyplus(real up) {
 // s = ln u+ (H(s) = s + ln y+(e^s) - ln Re_y, H' >= 1). The start is the sublayer's sqrt(Re_y),
 // an upper bound of the root (y+ >= u+), or above Re_y = 100 the log law's estimate
 // ln(Re_y / 15) / kappa + B where that is lower; it converges in at most four steps for
-// Re_y from 1e-6 to 1e10 in float (tests/boundaries/test_wall_shear.cpp).
+// Re_y from 1e-5 to 1e10 in float (tests/boundaries/test_wall_shear.cpp), in up to the eight
+// it is allowed near Re_y = 1e-6, where the result is good to 1e-5.
 BREACH_HD real spalding_uplus(real re_y) {
   real u0 = sqrtf(re_y);
   if (re_y > real(100)) u0 = rmin(u0, logf(re_y / real(15)) / kWallKappa + kWallB);
@@ -97,9 +103,20 @@ BREACH_HD real wall_shear_utau2(real U, real y, real nu) {
   return (U / up) * (U / up);
 }
 
-// The constants of the discretisation (header comment).
-inline constexpr real kWallShearSFloor = real(0.1);
-inline constexpr real kWallShearYFloor = real(0.25);  // in dp
+// The distance floor of the law (header comment), in dp.
+inline constexpr real kWallShearYFloor = real(0.25);
+
+// S_full (header comment): sum_i V_i W(|x_i - x_k|) over one row of fluid particles on the
+// lattice, a spacing dp above the first-layer wall particle k (dp / 2 above the surface), V = dp^dim.
+template <class Kernel>
+real wall_shear_full_share(const Kernel& kernel, double dp, int dim) {
+  const int m = int(kernel.h / dp * 2) + 2;  // beyond the kernel's support 2h
+  double s = 0;
+  for (int i = -m; i <= m; ++i)
+    for (int j = (dim == 3 ? -m : 0); j <= (dim == 3 ? m : 0); ++j)
+      s += std::pow(dp, dim) * double(kernel.w(real(dp * std::sqrt(double(i * i + j * j + 1)))));
+  return real(s);
+}
 
 // Whether boundary particle k is a surface patch (its ghost offset g, depth |g| / 2 < dp).
 BREACH_HD bool is_shear_patch(const Real4& g, real dp) {
@@ -108,10 +125,13 @@ BREACH_HD bool is_shear_patch(const Real4& g, real dp) {
 }
 
 // Pass 1, over boundary particles: S_k = sum_i V_i W_ik over the fluid in front of x_k
-// ((x_i - x_k) . g_k > 0), for surface patches; 0 for every other particle. The walk is a cell
-// query (nl empty): a wall's own list may be one around its ghost node (mDBC).
+// ((x_i - x_k) . g_k > 0), for surface patches; 0 for every other boundary particle (fluid
+// particles' entries are neither written by the engine's launch, over the boundary only, nor
+// read). The walk is a cell query (nl empty): a wall's own list may be one around its ghost
+// node (mDBC).
 template <class Kernel>
 struct WallShearNodePass {
+  static constexpr int cuda_min_blocks_per_sm = 0;  // the default bound (OnBoundary, cell_list.h)
   GridView grid;
   Kernel kernel;
   real mass_fluid;
@@ -137,6 +157,10 @@ struct WallShearNodePass {
     });
     share[k] = s;
   }
+  // As a boundary module's pass is launched (Exec::for_each_lanes over on_boundary), one lane.
+  BREACH_HD void operator()(int k, Lanes ln) const {
+    if (ln.lane == 0) (*this)(k);
+  }
 };
 
 // Pass 2, over fluid particles, after the force pass: adds the wall shear to ace_drho (and
@@ -154,6 +178,7 @@ struct WallShearPass {
   const Real4* vel_rho;
   const Real4* ghost;
   const real* share;
+  real share_full;  // S_full (wall_shear_full_share)
   Real4* ace_drho;
   code_t force_code = code_t(-2);
   Real4* body_force = nullptr;
@@ -180,7 +205,7 @@ struct WallShearPass {
       if (!(U > real(0))) return;
       const real y = rmax(dot(r, n) - real(0.5) * gl, kWallShearYFloor * dp);
       const real w = kernel.w(sqrtf(r2));
-      const real a = area * wall_shear_utau2(U, y, nu) * w / rmax(s, kWallShearSFloor);
+      const real a = area * wall_shear_utau2(U, y, nu) * w / rmax(s, share_full);
       const Vec3 da = (-a / U) * ut;
       acc += da;
       if (ck == force_code) acc_body += da;

@@ -985,11 +985,12 @@ class Engine final : public EngineBase {
   // probe's body_force).
   template <class Kernel>
   void wall_shear_pass(const Kernel& k, code_t force_code) {
-    Exec::for_each(n_, WallShearNodePass<Kernel>{grid(), k, real(s_.mass_fluid), real(s_.dp), pos_.data(),
-                                                 vel_rho_.data(), ghost_.data(), wall_share_.data()});
+    const WallShearNodePass<Kernel> node{grid(), k, real(s_.mass_fluid), real(s_.dp), pos_.data(),
+                                         vel_rho_.data(), ghost_.data(), wall_share_.data()};
+    Exec::for_each_lanes(n_boundary_, 1, on_boundary(node));
     WallShearPass<Kernel> w{grid(), neighbour_list(), k, real(s_.dp), real(std::pow(s_.dp, s_.dim - 1)),
                             real(s_.wall_shear_nu), bodies_now(), pos_.data(), vel_rho_.data(), ghost_.data(),
-                            wall_share_.data(), ace_drho_.data()};
+                            wall_share_.data(), wall_shear_full_share(k, s_.dp, s_.dim), ace_drho_.data()};
     if (body_force_.size()) {
       w.force_code = force_code;
       w.body_force = body_force_.data();

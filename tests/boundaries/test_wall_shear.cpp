@@ -79,7 +79,7 @@ constexpr double kDp = 0.01, kL = 0.4, kW = 0.1, kNu = 1e-6, kRho = 1000;
 // boundaries/normals computes them for a flat wall) under `rows` rows of fluid at z = (j + 1/2) dp
 // moving at u in x, periodic in x (and y in 3D: a bed kL x kW); h = sqrt(dim) dp, the scenes'
 // default. The wall has code `wall` and, a body, moves at wall_velocity.
-Vec3 bed_force(int dim, int rows, real u, code_t wall, Vec3 wall_velocity) {
+Vec3 bed_force(int dim, int rows, Vec3 u, code_t wall, Vec3 wall_velocity, int column_every = 1) {
   const double h = std::sqrt(double(dim)) * kDp;
   DomainSpec d;
   d.dim = dim;
@@ -97,9 +97,9 @@ Vec3 bed_force(int dim, int rows, real u, code_t wall, Vec3 wall_velocity) {
         vr.push_back(Real4{wall_velocity.x, 0, wall_velocity.z, real(kRho)});
         ghost.push_back(Real4{0, 0, real(-2 * z), 0});
       }
-      for (int j = 0; j < rows; ++j) {
+      for (int j = 0; j < rows && i % column_every == 0; ++j) {
         pos.push_back(Real4{real((i + 0.5) * kDp), y, real((j + 0.5) * kDp), code_as_real(kFluid)});
-        vr.push_back(Real4{u, 0, 0, real(kRho)});
+        vr.push_back(Real4{u.x, u.y, u.z, real(kRho)});
         ghost.push_back(Real4{0, 0, 0, 0});
       }
     }
@@ -121,7 +121,7 @@ Vec3 bed_force(int dim, int rows, real u, code_t wall, Vec3 wall_velocity) {
   CpuExec::for_each(n, WallShearPass<WendlandC2>{cells, NeighbourListView{}, k, real(kDp),
                                                  real(std::pow(kDp, dim - 1)), real(kNu),
                                                  bodies, bpos.data(), sp.vel_rho.data(), sp.ghost.data(), share.data(),
-                                                 ace.data()});
+                                                 wall_shear_full_share(k, kDp, dim), ace.data()});
   const std::vector<Real4> a = ace.download(), p = bpos.download();
   double fx = 0, fz = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -137,16 +137,35 @@ Vec3 bed_force(int dim, int rows, real u, code_t wall, Vec3 wall_velocity) {
 }
 
 // A film one particle thick: every patch's force goes to the one row, whole, so the bed's force
-// is the law's stress at y = dp / 2 on the bed's area, to float rounding; in 2D and 3D.
+// is the law's stress at y = dp / 2 on the bed's area, to float rounding; in 2D and 3D, and with
+// the fluid also approaching the bed (only the velocity along it counts).
 TEST(WallShear, ThinFilmCarriesThePatchesWholeStress) {
   const real u = real(1.0);
   const double expected = -kRho * double(wall_shear_utau2(u, real(0.5 * kDp), real(kNu)));
-  for (int dim : {2, 3}) {
-    const Vec3 f = bed_force(dim, 1, u, kFixedWall, Vec3{0, 0, 0});
-    std::printf("thin film, %dD: bed stress %.6f Pa, the law's %.6f Pa\n", dim, double(f.x), expected);
-    EXPECT_NEAR(f.x / expected, 1.0, 1e-4) << dim << "D";
-    EXPECT_NEAR(f.z, 0.0, 1e-6 * std::fabs(expected)) << dim << "D";
-  }
+  for (int dim : {2, 3})
+    for (const Vec3 v : {Vec3{u, 0, 0}, Vec3{u, 0, real(-0.3)}}) {
+      const Vec3 f = bed_force(dim, 1, v, kFixedWall, Vec3{0, 0, 0});
+      std::printf("thin film, %dD, v_z = %g: bed stress %.6f Pa, the law's %.6f Pa\n", dim, double(v.z), double(f.x),
+                  expected);
+      EXPECT_NEAR(f.x / expected, 1.0, 1e-4) << dim << "D";
+      EXPECT_NEAR(f.z, 0.0, 1e-6 * std::fabs(expected)) << dim << "D";
+    }
+}
+
+// Fluid that covers the bed in part (one row, a column every 2 or 3 dp) takes the wetted
+// fraction of the stress: the patch sums S_k add up to one full share per fluid particle, so
+// the bed's stress is exactly the wetted columns' fraction of the film's (20 and 14 of 40), not
+// the whole of it at each column.
+TEST(WallShear, PartlyWettedBedTakesItsWettedFraction) {
+  const real u = real(1.0);
+  const double film = -kRho * double(wall_shear_utau2(u, real(0.5 * kDp), real(kNu)));
+  for (int dim : {2, 3})
+    for (int every : {2, 3}) {
+      const Vec3 f = bed_force(dim, 1, Vec3{u, 0, 0}, kFixedWall, Vec3{0, 0, 0}, every);
+      std::printf("a column every %d dp, %dD: bed stress %.6f of the film's\n", every, dim, double(f.x) / film);
+      const int nx = int(std::lround(kL / kDp)), wet = (nx + every - 1) / every;  // columns i % every == 0
+      EXPECT_NEAR(f.x / film, double(wet) / nx, 1e-4) << dim << "D, every " << every;
+    }
 }
 
 // A deep layer: the fluid rows within a kernel support of the first wall layer (y = dp/2 and
@@ -156,7 +175,7 @@ TEST(WallShear, ThinFilmCarriesThePatchesWholeStress) {
 TEST(WallShear, DeepLayerForceLiesBetweenTheLawsStressesOfItsRows) {
   const real u = real(1.0);
   for (int dim : {2, 3}) {
-    const Vec3 f = bed_force(dim, 10, u, kFixedWall, Vec3{0, 0, 0});
+    const Vec3 f = bed_force(dim, 10, Vec3{u, 0, 0}, kFixedWall, Vec3{0, 0, 0});
     const double hi = kRho * double(wall_shear_utau2(u, real(0.5 * kDp), real(kNu)));
     const double lo = kRho * double(wall_shear_utau2(u, real((dim == 3 ? 2.5 : 1.5) * kDp), real(kNu)));
     std::printf("deep layer, %dD: bed stress %.6f Pa, the law's between %.6f and %.6f Pa\n", dim, double(f.x), -hi,
@@ -170,10 +189,10 @@ TEST(WallShear, DeepLayerForceLiesBetweenTheLawsStressesOfItsRows) {
 // Relative to the wall: a bed (a body) moving with the fluid takes nothing; one moving at twice its
 // speed pushes it forward as the fixed bed holds it back.
 TEST(WallShear, ForceFollowsTheVelocityRelativeToTheWall) {
-  const real u = real(1.0);
+  const Vec3 u{1, 0, 0};
   const Vec3 fixed = bed_force(2, 10, u, kFixedWall, Vec3{0, 0, 0});
-  const Vec3 along = bed_force(2, 10, u, kBodyBase, Vec3{u, 0, 0});
-  const Vec3 ahead = bed_force(2, 10, u, kBodyBase, Vec3{2 * u, 0, 0});
+  const Vec3 along = bed_force(2, 10, u, kBodyBase, u);
+  const Vec3 ahead = bed_force(2, 10, u, kBodyBase, Vec3{2, 0, 0});
   EXPECT_EQ(along.x, 0);
   EXPECT_NEAR(ahead.x / -fixed.x, 1.0, 1e-5);
 }

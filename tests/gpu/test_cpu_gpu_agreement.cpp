@@ -157,10 +157,14 @@ INSTANTIATE_TEST_SUITE_P(
         std::vector<std::string>{"physics.shifting=nofixed", "physics.shifting_free_surface=2.75"},
         std::vector<std::string>{"physics.shifting=full", "physics.integrator=verlet"},
         // The wall-shear model's two passes (boundaries/wall_shear), behind DBC walls (the rising
-        // gate's velocity in the relative one) and behind slipping mDBC walls.
+        // gate's velocity in the relative one), with the step's neighbour list; and behind mDBC
+        // walls that slip in the viscous terms, with a viscous fluid (0.5 Pa s), where the model
+        // is the walls' only friction and its effect is large: the same CPU run without it differs
+        // by 0.018 m/s after the 200 steps (vmax 0.25 m/s), a hundred times the cases' spread.
         std::vector<std::string>{"physics.wall_shear=log-law"},
+        std::vector<std::string>{"physics.wall_shear=log-law", "run.neighbour_list=on", "run.neighbour_list_steps=10"},
         std::vector<std::string>{"physics.wall_shear=log-law", "physics.boundary=mdbc", "physics.mdbc_slip=free-slip",
-                                 "physics.viscosity=laminar"},
+                                 "physics.viscosity=laminar", "material.0.viscosity=0.5"},
         // One neighbour list serving up to 10 steps (run.neighbour_list_steps): no sort between
         // builds, the drift check, mDBC's ghost-node queries on the unsorted grid.
         std::vector<std::string>{"run.neighbour_list=on", "run.neighbour_list_steps=10", "physics.boundary=mdbc"},
