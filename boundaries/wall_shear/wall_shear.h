@@ -189,6 +189,11 @@ struct WallShearPass {
     const Vec3 xi = xyz(pi4);
     const Vec3 vi = xyz(vel_rho[i]);
     Vec3 acc{0, 0, 0}, acc_body{0, 0, 0};
+    // The law's u+ of the last pair: on a flat face every patch gives the same Re_y (the same
+    // distance to the same plane, the same wall velocity) but for rounding, so the inversion is
+    // done once per face and reused while Re_y stays within 1e-6 of it (u+ then within 1e-6
+    // too: d ln u+ / d ln Re_y < 1). It made the passes 2-3x cheaper on the 3D gate.
+    real re_last = real(-1), up_last = real(1);
     auto load = [&](int k) { return ghost[k]; };
     for_each_neighbour_loading(grid, nl, i, NeighbourPart::boundary, pos, xi, load,
                                [&](int k, Vec3 r, real r2, const Real4& pk, const Real4& g) {
@@ -205,7 +210,13 @@ struct WallShearPass {
       if (!(U > real(0))) return;
       const real y = rmax(dot(r, n) - real(0.5) * gl, kWallShearYFloor * dp);
       const real w = kernel.w(sqrtf(r2));
-      const real a = area * wall_shear_utau2(U, y, nu) * w / rmax(s, share_full);
+      const real re = U * y / nu;
+      if (!(fabsf(re - re_last) <= real(1e-6) * re)) {
+        up_last = spalding_uplus(re);
+        re_last = re;
+      }
+      const real u_tau = U / up_last;
+      const real a = area * u_tau * u_tau * w / rmax(s, share_full);
       const Vec3 da = (-a / U) * ut;
       acc += da;
       if (ck == force_code) acc_body += da;

@@ -6,7 +6,9 @@
 # but the whole-run CpuGpuRun. Carry .device-carry-packed made by `bash .ci/device-pack
 # build-cuda`; from the repository root:
 #   STAGE_T=1 bash validation/results/gpu-2026-12-25-s38/call.sh     (then without STAGE_T, as often as needed)
-# The runs go one at a time into /tmp/ko_s38 (a warm machine keeps it between calls; finished
+# GPU_FILTER: the gtest filter of the tests (default all but CpuGpuRun.*); R_DIR: where the runs
+# go (default /tmp/ko_s38; the third call, on the code after the review, used /tmp/ko_s38b).
+# The runs go one at a time into R_DIR (a warm machine keeps it between calls; finished
 # runs are skipped, a run cut short starts again); after each run every finished one goes to
 # $OUT/runs.tgz.
 set -uo pipefail
@@ -14,10 +16,10 @@ rm -rf .device-carry && tar xzf .device-carry-packed/carry.tgz
 export LD_LIBRARY_PATH=$PWD/.device-carry/lib BREACH_SOURCE_DIR=$PWD
 nvidia-smi --query-gpu=name,driver_version,clocks.max.sm --format=csv | tee $OUT/gpu.txt
 if [ "${STAGE_T:-0}" = 1 ]; then
-  timeout 200 .device-carry/bin/breach_gpu_tests --gtest_filter='-CpuGpuRun.*' > $OUT/gpu_tests.log 2>&1
+  timeout 200 .device-carry/bin/breach_gpu_tests --gtest_filter="${GPU_FILTER:--CpuGpuRun.*}" > $OUT/gpu_tests.log 2>&1
   echo "gpu tests rc=$? (t=$SECONDS)"; grep -E "^\[  (PASSED|FAILED)|tests ran|FAILED" $OUT/gpu_tests.log | head -n 40
 fi
-R=/tmp/ko_s38
+R=${R_DIR:-/tmp/ko_s38}
 mkdir -p $R
 KO_RUNS=${KO_RUNS:-"dbc:200:loglaw mdbc:200:loglaw ghost:200:loglaw dbc:200 mdbc:200 ghost:200
   dbc:400:loglaw mdbc:400:loglaw ghost:400:loglaw dbc:400 mdbc:400 ghost:400
