@@ -985,12 +985,13 @@ class Engine final : public EngineBase {
   // probe's body_force).
   template <class Kernel>
   void wall_shear_pass(const Kernel& k, code_t force_code) {
+    if (!(wall_share_full_ > 0)) wall_share_full_ = wall_shear_full_share(k, s_.dp, s_.dim);  // once: the lattice's
     const WallShearNodePass<Kernel> node{grid(), k, real(s_.mass_fluid), real(s_.dp), pos_.data(),
                                          vel_rho_.data(), ghost_.data(), wall_share_.data()};
     Exec::for_each_lanes(n_boundary_, 1, on_boundary(node));
     WallShearPass<Kernel> w{grid(), neighbour_list(), k, real(s_.dp), real(std::pow(s_.dp, s_.dim - 1)),
                             real(s_.wall_shear_nu), bodies_now(), pos_.data(), vel_rho_.data(), ghost_.data(),
-                            wall_share_.data(), wall_shear_full_share(k, s_.dp, s_.dim), ace_drho_.data()};
+                            wall_share_.data(), wall_share_full_, ace_drho_.data()};
     if (body_force_.size()) {
       w.force_code = force_code;
       w.body_force = body_force_.data();
@@ -1230,6 +1231,7 @@ class Engine final : public EngineBase {
   Buffer<Exec, Real4> pos_, vel_rho_, vel_rho_prev_, pos0_, vel_rho0_, ace_drho_, tmp4_, ghost_, body_force_;
   Buffer<Exec, Real4> contact_edges_;  // the convex edges of the walls (a few entries; clamp.h)
   Buffer<Exec, real> wall_share_;  // physics.wall_shear: each patch's S_k, rewritten by every force pass
+  real wall_share_full_ = 0;       // and S_full (wall_shear_full_share), computed at the first pass
   Buffer<Exec, Real4> viscous_vel_;  // the boundary module's no-slip velocities (rule viscous_velocity_field)
   // The field the boundary module writes, or null: only a module whose rule says it has one
   // (with physics.wall_viscous_velocity = "rest" the field holds zeros the module must keep).
